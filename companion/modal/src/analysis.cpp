@@ -35,6 +35,51 @@ TheoryComparison compare(const StitchedShape& st, double freq_hz,
   return c;
 }
 
+// The mode's spectral level per setup (analysis.hpp): geometric mean of s_1 - s_2 over the
+// common band, and the standard error of its logarithm from the lines' scatter about the
+// setups' mean curve (lag-1..3 autocovariances for the window's line correlation).
+void modal_levels(const std::vector<SetupSpectrum>& setups, const std::vector<double>& f,
+                  double f_hz, double half_width_hz, std::vector<SetupModeEstimate>* est) {
+  std::vector<int> lines;
+  for (int m = 0; m < static_cast<int>(f.size()); ++m) {
+    if (std::abs(f[static_cast<size_t>(m)] - f_hz) <= half_width_hz) lines.push_back(m);
+  }
+  const auto n_lines = static_cast<Eigen::Index>(lines.size());
+  const auto n_setups = static_cast<Eigen::Index>(setups.size());
+  Eigen::MatrixXd y(n_lines, n_setups);  // ln(s_1 - s_2)
+  for (Eigen::Index k = 0; k < n_setups; ++k) {
+    const Eigen::MatrixXd& sv = setups[static_cast<size_t>(k)].singular.sv;
+    for (Eigen::Index i = 0; i < n_lines; ++i) {
+      const int m = lines[static_cast<size_t>(i)];
+      const double noise = sv.cols() > 1 ? sv(m, 1) : 0.0;
+      // The floor keeps a line where the background exceeds the mode finite (never binding
+      // inside the band of a mode that was picked as a peak).
+      y(i, k) = std::log(std::max(sv(m, 0) - noise, 1e-3 * sv(m, 0)) + 1e-300);
+    }
+  }
+  const Eigen::VectorXd curve = y.rowwise().mean();
+  for (Eigen::Index k = 0; k < n_setups; ++k) {
+    SetupModeEstimate& e = (*est)[static_cast<size_t>(k)];
+    e.level_lines = static_cast<int>(n_lines);
+    if (n_lines == 0) continue;
+    e.modal_level = std::exp(y.col(k).mean());
+    if (n_setups < 2 || n_lines < 8) continue;
+    const Eigen::VectorXd d = y.col(k) - curve;
+    const Eigen::VectorXd r = d.array() - d.mean();
+    double var_mean = 0.0;
+    for (Eigen::Index lag = 0; lag <= 3; ++lag) {
+      const double gamma =
+          r.head(n_lines - lag).dot(r.tail(n_lines - lag)) / static_cast<double>(n_lines);
+      var_mean += (lag == 0 ? 1.0 : 2.0) * gamma;
+    }
+    var_mean = std::max(var_mean, 0.5 * r.squaredNorm() / static_cast<double>(n_lines)) /
+               static_cast<double>(n_lines);
+    // d_k is relative to a curve that contains setup k itself: K / (K - 1) undoes the shrink.
+    const double kk = static_cast<double>(n_setups);
+    e.log_level_stderr = std::sqrt(var_mean * kk / (kk - 1.0));
+  }
+}
+
 }  // namespace
 
 Result<ModalAnalysis> analyse(const std::vector<Record>& records, const PositionMap& positions,
@@ -127,32 +172,22 @@ Result<ModalAnalysis> analyse(const std::vector<Record>& records, const Position
     }
   }
 
-  // Pass 2: shapes over the mode's band, and the modal RMS response over one common band.
+  // Pass 2: the modal levels over one common band, and the shapes over each setup's band.
   for (size_t p = 0; p < peaks.size(); ++p) {
     double f_common = 0.0, z_common = 0.0;
     for (const SetupModeEstimate& e : est[p]) {
       f_common += e.freq_hz / static_cast<double>(est[p].size());
       z_common += e.band_zeta / static_cast<double>(est[p].size());
     }
-    const double hw_common = std::max(2.0 * df, o.fit_bandwidths * z_common * f_common);
-    for (size_t k = 0; k < out.setups.size(); ++k) {
-      SetupModeEstimate& e = est[p][k];
-      const SingularSpectrum& ss0 = out.setups[k].singular;
-      double energy = 0.0;
-      for (int m = 0; m < static_cast<int>(f.size()); ++m) {
-        if (std::abs(f[static_cast<size_t>(m)] - f_common) > hw_common) continue;
-        const double noise = ss0.sv.cols() > 1 ? ss0.sv(m, 1) : 0.0;
-        energy += std::max(ss0.sv(m, 0) - noise, 0.0) * df;
-      }
-      e.modal_rms = std::sqrt(energy);
-    }
+    const double hw_common = std::max(2.0 * df, o.power_bandwidths * z_common * f_common);
+    modal_levels(out.setups, f, f_common, hw_common, &est[p]);
     for (size_t k = 0; k < out.setups.size(); ++k) {
       SetupModeEstimate& e = est[p][k];
       const SingularSpectrum& ss = out.setups[k].singular;
       const Eigen::VectorXcd& u_peak = peak_vec[p][k];
       Eigen::Index big = 0;
       u_peak.cwiseAbs().maxCoeff(&big);
-      const double hw = std::max(2.0 * df, o.fit_bandwidths * e.band_zeta * e.freq_hz);
+      const double hw = std::max(2.0 * df, o.shape_bandwidths * e.band_zeta * e.freq_hz);
       // v_m = u_1(f_m) / u_1(f_m)[big], regressed on x_m = s_1(peak) / s_1(f_m).
       std::vector<Eigen::VectorXcd> v;
       std::vector<double> x;
@@ -166,34 +201,36 @@ Result<ModalAnalysis> analyse(const std::vector<Record>& records, const Position
       Eigen::VectorXcd u = u_peak / u_peak(big);
       e.shape_lines = static_cast<int>(v.size());
       if (o.shape_average && v.size() >= 3) {
-        double sx = 0.0, sxx = 0.0;
-        for (double xi : x) {
-          sx += xi;
-          sxx += xi * xi;
-        }
-        const double n = static_cast<double>(v.size());
-        const double det = n * sxx - sx * sx;
+        // Weighted least squares, weight 1 / x_m = s_1(f_m) / s_1(peak): the scatter of a
+        // line's vector grows as the mode's power over the background falls.
+        double s0 = 0.0, sx = 0.0, sxx = 0.0;
         Eigen::VectorXcd sv = Eigen::VectorXcd::Zero(u.size()), sxv = sv;
         for (size_t i = 0; i < v.size(); ++i) {
-          sv += v[i];
-          sxv += x[i] * v[i];
+          const double w = 1.0 / x[i];
+          s0 += w;
+          sx += w * x[i];
+          sxx += w * x[i] * x[i];
+          sv += w * v[i];
+          sxv += w * x[i] * v[i];
         }
-        const bool line_fit = o.extrapolate && det > 1e-9 * n * n;
+        const double n = static_cast<double>(v.size());
+        const double det = s0 * sxx - sx * sx;
+        const bool line_fit = o.extrapolate && det > 1e-9 * s0 * s0;
         Eigen::VectorXcd slope = Eigen::VectorXcd::Zero(u.size());
         if (line_fit) {
           u = (sxx * sv - sx * sxv) / det;  // intercept at x = 0: no contamination
-          slope = (n * sxv - sx * sv) / det;
+          slope = (s0 * sxv - sx * sv) / det;
         } else {
-          u = sv / n;
+          u = sv / s0;
         }
-        // Standard error of each entry from the scatter about the fit (lines taken as
+        // Standard error of each entry from the weighted scatter about the fit (lines taken as
         // independent; Hann-windowed neighbours are not quite, so this is a lower bound).
         Eigen::VectorXd ss_res = Eigen::VectorXd::Zero(u.size());
         for (size_t i = 0; i < v.size(); ++i) {
-          ss_res += (v[i] - u - x[i] * slope).cwiseAbs2();
+          ss_res += (v[i] - u - x[i] * slope).cwiseAbs2() / x[i];
         }
         const double dof = n - (line_fit ? 2.0 : 1.0);
-        const double gain = line_fit ? sxx / det : 1.0 / n;
+        const double gain = line_fit ? sxx / det : 1.0 / s0;
         e.shape_stderr = (ss_res / std::max(dof, 1.0) * gain).cwiseSqrt();
       }
       const RealShape rs = realise(u);
@@ -222,7 +259,8 @@ Result<ModalAnalysis> analyse(const std::vector<Record>& records, const Position
         mode.damping_ratio += e.damping.ratio;
         ++mode.damping_setups;
       }
-      shapes.push_back({e.setup, e.locations, e.shape, e.modal_rms, e.shape_stderr});
+      shapes.push_back({e.setup, e.locations, e.shape, e.shape_stderr, std::sqrt(e.modal_level),
+                        0.5 * e.log_level_stderr});
     }
     mode.per_setup = est[p];
     mode.freq_hz = f_sum / static_cast<double>(est[p].size());

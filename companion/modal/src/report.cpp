@@ -48,7 +48,12 @@ nlohmann::json to_json(const ModalAnalysis& a, const AnalysisOptions& o,
           {"scale_method", to_string(m.stitched.method[k])},
           {"sign_undetermined", static_cast<bool>(m.stitched.sign_undetermined[k])},
           {"shape_stderr", to_vec(e.shape_stderr)},
-          {"modal_rms_mps2", e.modal_rms}};
+          {"modal_level_mps2_sq_per_hz", e.modal_level},
+          {"modal_level_log_stderr", e.log_level_stderr},
+          {"stitch_scale_log_stderr", m.stitched.scale_rel_stderr[k]},
+          {"reference_scale", m.stitched.reference_scale[k]},
+          {"power_scale", m.stitched.power_scale[k]},
+          {"reference_weight", m.stitched.reference_weight[k]}};
       js["peak_line_hz"] = a.setups[k].singular.freq_hz[static_cast<size_t>(e.peak_line)];
       if (e.damping.ok) {
         js["half_power_damping_ratio"] = e.damping.ratio;

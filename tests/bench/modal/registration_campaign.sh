@@ -1,21 +1,22 @@
 #!/bin/sh
 # Nominal vs registered vs true positions over many simulated missions (issue 7).
 #
-#   sh tests/bench/modal/registration_campaign.sh [BUILD_DIR] [SEEDS] [SETUPS]
+#   sh tests/bench/modal/registration_campaign.sh [BUILD_DIR] [SEEDS] [SETUPS] [FIRST_SEED]
 #
 # For each seed: perch-hil-beam simulates the two setups (10 min each, +/-5 cm landing error,
 # 1 cm registration error), perch-modal identifies them three times, comparing with theory at
 # the nominal pad positions, at the registered positions and at the true positions. Prints
 # the worst and RMS error per mode and location for each, the frequency errors against the
-# model and the MAC. Defaults: build, 20 seeds, the paper's setups 1,2/3,2.
+# model and the MAC. Defaults: build, 20 seeds, the paper's setups 1,2/3,2, seeds from 1.
 set -eu
 build="${1:-build}"
 seeds="${2:-20}"
 setups="${3:-1,2/3,2}"
+first="${4:-1}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-s=1
-while [ "$s" -le "$seeds" ]; do
+s="$first"
+while [ "$s" -lt $((first + seeds)) ]; do
   d="$work/seed$s"
   "$build/bin/perch-hil-beam" --out "$d" --seed "$s" --landing-error-m 0.05 \
     --registration-error-m 0.01 --setups "$setups" >/dev/null
@@ -26,16 +27,16 @@ while [ "$s" -le "$seeds" ]; do
     --out "$d/true" --no-plots >/dev/null
   s=$((s + 1))
 done
-/usr/bin/python3 - "$work" "$seeds" <<'PY'
+/usr/bin/python3 - "$work" "$seeds" "$first" <<'PY'
 import json, math, sys
-work, seeds = sys.argv[1], int(sys.argv[2])
+work, seeds, first = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 err = {}       # (source, mode, location) -> [errors]
 ferr = {}      # mode -> [relative frequency error vs the model]
 zeta = {}      # mode -> [identified damping ratio]
 mac = {}       # (source, mode) -> [MAC]
 weak = 0
 undetermined = []
-for s in range(1, seeds + 1):
+for s in range(first, first + seeds):
     truth = json.load(open("%s/seed%d/truth.json" % (work, s)))
     for source in ("nominal", "registered", "true"):
         rep = json.load(open("%s/seed%d/%s/modal.json" % (work, s, source)))
@@ -52,7 +53,7 @@ for s in range(1, seeds + 1):
                 ferr.setdefault(m["mode"], []).append(m["frequency_hz"] / f_model - 1.0)
                 zeta.setdefault(m["mode"], []).append(m.get("damping_ratio", float("nan")))
                 weak += any(x["weak_reference"] for x in m["setups"])
-print("seeds: %d; error = identified - theory (unit max magnitude)" % seeds)
+print("seeds: %d from %d; error = identified - theory (unit max magnitude)" % (seeds, first))
 print("| mode | location | nominal max / rms | registered max / rms | true max / rms |")
 print("|---|---|---|---|---|")
 for mode in sorted({k[1] for k in err}):
@@ -70,6 +71,6 @@ for mode, z in sorted(zeta.items()):
           (mode, truth["damping_ratio"], min(z), max(z), sum(z) / len(z)))
 for (source, mode), v in sorted(mac.items()):
     print("MAC mode %d, %s positions: min %.4f" % (mode, source, min(v)))
-print("modes stitched through a weak reference (modal-power scale): %d of %d" % (weak, 2 * seeds))
+print("modes stitched through a reference near a node (strength < 0.1): %d of %d" % (weak, 2 * seeds))
 print("modes flagged sign-undetermined and left out of the table (seed, mode): %s" % undetermined)
 PY

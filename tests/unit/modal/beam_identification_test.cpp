@@ -176,15 +176,30 @@ TEST(BeamIdentification, HammerImpulseRecordGivesTheSameFrequencies) {
   EXPECT_NEAR(a.value().modes[1].freq_hz / ex.truth[0].frequency_hz[1], 1.0, 0.01);
 }
 
-TEST(BeamIdentification, ReferenceNearTheNodeFallsBackToModalPower) {
-  // Seed 2 lands the staying node 4.4 mm from midspan: mode 2's reference entry is 0.015,
-  // about 4 standard errors from zero. Scaling by that entry would be off by ~20 %; the modal-power
-  // scale keeps every entry within 0.03 and the sign comes from the reference.
-  const Outcome out = run(paper_config(2, {{1, 2}, {3, 2}}), true);
-  ASSERT_EQ(out.analysis.modes.size(), 2u);
-  const pm::ModeEstimate& m2 = out.analysis.modes[1];
-  EXPECT_EQ(m2.stitched.method[1], pm::ScaleMethod::kModalPower);
-  EXPECT_FALSE(m2.stitched.sign_undetermined[1]);
-  EXPECT_LT(m2.comparison.max_abs_error, 0.03);
-  EXPECT_EQ(out.analysis.modes[0].stitched.method[1], pm::ScaleMethod::kReference);
+TEST(BeamIdentification, NodeReferenceScaleCombinesWithModalPower) {
+  // The paper's layout: the staying node at location 2, near mode 2's node. Seed 2 lands it
+  // 4.4 mm from midspan (mode-2 reference entry 0.015), seed 11 at 0.025, seed 6 at 0.167.
+  // Stitching by the reference alone (or switching to the band energy of s_1 at a threshold,
+  // as before) was off by 0.038 (seed 6) and 0.044 (seed 11); the inverse-variance
+  // combination of the reference and modal-level scales keeps every entry within 0.02.
+  struct Case {
+    uint64_t seed;
+    bool reference_dominates;
+  };
+  for (const Case& k : {Case{2, false}, Case{11, false}, Case{6, true}}) {
+    const Outcome out = run(paper_config(k.seed, {{1, 2}, {3, 2}}), true);
+    ASSERT_EQ(out.analysis.modes.size(), 2u);
+    const pm::ModeEstimate& m2 = out.analysis.modes[1];
+    EXPECT_EQ(m2.stitched.method[1], pm::ScaleMethod::kCombined);
+    EXPECT_FALSE(m2.stitched.sign_undetermined[1]) << "seed " << k.seed;
+    EXPECT_LT(m2.comparison.max_abs_error, 0.02) << "seed " << k.seed;
+    if (k.reference_dominates) {
+      EXPECT_GT(m2.stitched.reference_weight[1], 0.3) << "seed " << k.seed;
+    } else {
+      EXPECT_LT(m2.stitched.reference_weight[1], 0.1) << "seed " << k.seed;
+    }
+    // Mode 1's reference is its antinode: the reference carries the most weight.
+    EXPECT_GT(out.analysis.modes[0].stitched.reference_weight[1], 0.5) << "seed " << k.seed;
+    EXPECT_LT(out.analysis.modes[0].comparison.max_abs_error, 0.02) << "seed " << k.seed;
+  }
 }

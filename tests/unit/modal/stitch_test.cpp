@@ -8,12 +8,14 @@ namespace pm = perch::modal;
 
 namespace {
 pm::SetupShape shape(int setup, std::vector<int> locations, std::vector<double> values,
-                     double modal_rms = 0.0, std::vector<double> stderr_values = {}) {
+                     double modal_amplitude = 0.0, std::vector<double> stderr_values = {},
+                     double log_amplitude_stderr = 0.0) {
   pm::SetupShape s;
   s.setup = setup;
   s.locations = std::move(locations);
   s.shape = Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
-  s.modal_rms = modal_rms;
+  s.modal_amplitude = modal_amplitude;
+  s.log_amplitude_stderr = log_amplitude_stderr;
   s.stderr_ = Eigen::Map<Eigen::VectorXd>(stderr_values.data(),
                                           static_cast<Eigen::Index>(stderr_values.size()));
   return s;
@@ -61,7 +63,7 @@ TEST(Stitch, RefusesDisjointSetups) {
   EXPECT_EQ(st.error().message, "setup 2 shares no location with the other setups");
 }
 
-TEST(Stitch, WeakReferenceFallsBackToModalPower) {
+TEST(Stitch, WeakReferenceFallsBackToModalPowerWithoutItsStandardError) {
   // Global [1, 0.02, -1]: the reference (location 2) is near a node. Absolute shapes:
   // setup 1 [1, 0.02] * 3 (modal RMS 3 * norm), setup 2 [-1, 0.02] * 3 with its entries
   // measured as [0.5, -0.01] (scale -1/6) but its modal RMS gives the absolute size.
@@ -83,4 +85,60 @@ TEST(Stitch, ReferenceWithinNoiseLeavesTheSignUndetermined) {
   const auto st = pm::stitch({s1, s2});
   ASSERT_TRUE(st.ok());
   EXPECT_TRUE(st.value().sign_undetermined[1]);
+}
+
+namespace {
+// Global [1, 0.1, -1]; setup 2 measured [1, -0.102] at locations 3, 2 (its reference entry 2 %
+// off), modal amplitudes that make the power scale 1.01.
+struct Combined {
+  pm::StitchedShape st;
+  double c_ref = 0.0, c_pow = 0.0, w_ref = 0.0, w_pow = 0.0;
+};
+Combined combine_case(double se_reference) {
+  const std::vector<double> phi1 = {1.0, 0.1}, phi2 = {1.0, -0.102};
+  const double n1 = std::hypot(phi1[0], phi1[1]), n2 = std::hypot(phi2[0], phi2[1]);
+  const pm::SetupShape s1 = shape(1, {1, 2}, phi1, 2.0 * n1, {0.0, 0.001}, 0.01);
+  const pm::SetupShape s2 = shape(2, {3, 2}, phi2, 2.0 * 1.01 * n2, {0.0, se_reference}, 0.01);
+  const auto st = pm::stitch({s1, s2});
+  EXPECT_TRUE(st.ok());
+  Combined c;
+  c.st = st.value();
+  // Independent evaluation of stitch.hpp's formulas for one reference location.
+  const double g = 0.1, p = -0.102;
+  c.c_ref = g / p;
+  const double var_ref =
+      (std::pow(p * 0.001, 2) + std::pow((g - 2.0 * c.c_ref * p) * se_reference, 2)) /
+      std::pow(p, 4) / (c.c_ref * c.c_ref);
+  c.w_ref = 1.0 / var_ref;
+  c.c_pow = -1.01;
+  c.w_pow = 1.0 / (2.0 * 0.01 * 0.01);
+  return c;
+}
+}  // namespace
+
+TEST(Stitch, CombinesReferenceAndPowerScalesByInverseVariance) {
+  const Combined c = combine_case(0.002);
+  const pm::StitchedShape& st = c.st;
+  EXPECT_EQ(st.method[1], pm::ScaleMethod::kCombined);
+  EXPECT_NEAR(st.reference_scale[1], c.c_ref, 1e-12);
+  EXPECT_NEAR(st.power_scale[1], c.c_pow, 1e-12);
+  const double expected = -std::exp((c.w_ref * std::log(-c.c_ref) + c.w_pow * std::log(-c.c_pow)) /
+                                    (c.w_ref + c.w_pow));
+  EXPECT_NEAR(st.scale[1], expected, 1e-12);
+  EXPECT_NEAR(st.reference_weight[1], c.w_ref / (c.w_ref + c.w_pow), 1e-12);
+  EXPECT_NEAR(st.scale_rel_stderr[1], 1.0 / std::sqrt(c.w_ref + c.w_pow), 1e-12);
+  // Between the two estimates, and nearer the one with the smaller variance.
+  EXPECT_GT(-st.scale[1], -c.c_ref);
+  EXPECT_LT(-st.scale[1], -c.c_pow);
+  EXPECT_FALSE(st.sign_undetermined[1]);
+  EXPECT_NEAR(st.shape(2) / st.shape(0), st.scale[1], 1e-12);
+}
+
+TEST(Stitch, ANoisierReferenceHandsTheScaleToThePower) {
+  const Combined precise = combine_case(0.0005);
+  const Combined noisy = combine_case(0.02);
+  EXPECT_GT(precise.st.reference_weight[1], 0.5);
+  EXPECT_LT(noisy.st.reference_weight[1], 0.05);
+  EXPECT_LT(std::abs(noisy.st.scale[1] - noisy.c_pow),
+            std::abs(precise.st.scale[1] - precise.c_pow));
 }

@@ -13,12 +13,30 @@
 // neighbouring modes' tails and by unequal noise: at a line f near mode r,
 //   u_1(f) ~ u_r + e / s_1(f)       (first-order perturbation, e constant across the bell),
 // 0.2 % of the peak for the beam's modes 1 and 2 at 2 % damping, i.e. 2 % of a reference entry
-// of 0.1. The vectors u_1(f_m) over the bell (the lines within fit_bandwidths zeta f_r),
-// normalised to their largest entry, are therefore fitted by least squares as
-// v_m = a + b x_m with x_m = s_1(f_r) / s_1(f_m), and the intercept a (x = 0: an infinitely
-// strong mode, no contamination) is the shape (extrapolate = true). Without extrapolation the
-// plain mean of v_m is used; shape_average = false takes the peak line's vector alone (classic
-// FDD). The shape is then realised (fdd.hpp) and scaled to unit max magnitude.
+// of 0.1. The vectors u_1(f_m) over the band (the lines within shape_bandwidths zeta f_r),
+// normalised to their largest entry, are therefore fitted as v_m = a + b x_m with
+// x_m = s_1(f_r) / s_1(f_m), and the intercept a (x = 0: an infinitely strong mode, no
+// contamination) is the shape (extrapolate = true). The fit is weighted least squares with
+// weights 1 / x_m, since a line's scatter grows as the mode's power over the background falls
+// (variance ~ x_m). The band is wide (5 zeta f) because the intercept's variance falls fast
+// with the spread of x: relative to the plain mean over +/- 1.5 zeta f it is 2.8x the standard
+// error there and 1.1x at +/- 5 zeta f (x up to 26). Without extrapolation the weighted mean of
+// v_m is used; shape_average = false takes the peak line's vector alone (classic FDD). The
+// shape is then realised (fdd.hpp) and scaled to unit max magnitude; the per-entry standard
+// errors come from the weighted scatter about the fit.
+//
+// Modal level (for stitching through a weak reference, stitch.hpp): in setup k,
+// lambda_k = exp(mean_m ln(s_1(f_m) - s_2(f_m))) over the lines within power_bandwidths zeta f
+// of the mode's mean frequency (the same lines in every setup). Under the same stationary
+// excitation the expected s_1 - s_2 of the mode is lambda_k L(f) with one bell L(f) for all
+// setups, so ln lambda_k - ln lambda_1 is the mean over lines of the log ratio of the setups'
+// spectra, each line's periodogram error independent: every line weighs equally, not only the
+// few at the peak that dominate the band energy (whose error is the realisation's, variance
+// 1 / (B_s T) with B_s ~ 2.7 zeta f over +/- 1.5 zeta f: 1.9 % in amplitude ratio here, against
+// 0.9 % for the level over +/- 5 zeta f). Its standard error: the scatter over lines of
+// ln(s_1 - s_2) about the setups' mean curve, with lag-1..3 autocovariances for the window's
+// line correlation, times K / (K - 1) for K setups (the curve contains setup k). Wider than
+// 5 zeta f the band reaches the anti-alias roll-off and the background: 8 zeta f was worse.
 // (Subtracting the neighbours' fitted bells from G instead needs the excitation and filter
 // spectra between the modes, which the data do not give: it over-corrected by 2x here.)
 #pragma once
@@ -42,6 +60,8 @@ struct AnalysisOptions {
   double match_halfwidth = 0.03;  // fraction of the common peak frequency
   double weak_reference = 0.1;    // see stitch.hpp
   double fit_bandwidths = 1.5;    // SDOF fit half-width, in units of zeta f
+  double shape_bandwidths = 5.0;  // shape band half-width, in units of zeta f
+  double power_bandwidths = 5.0;  // modal power band half-width, in units of zeta f
   bool shape_average = true;
   bool extrapolate = true;
 };
@@ -55,7 +75,9 @@ struct SetupModeEstimate {
   double band_zeta = 0.0;  // damping used for the bands (fit, else half-power, else 0.02)
   double peak_s1 = 0.0;
   int shape_lines = 0;
-  double modal_rms = 0.0;  // sqrt of the band energy of s_1 - s_2 (m/s^2), see stitch.hpp
+  double modal_level = 0.0;       // lambda_k, (m/s^2)^2/Hz: geometric mean of s_1 - s_2
+  double log_level_stderr = 0.0;  // standard error of ln lambda_k (0: unknown, one setup)
+  int level_lines = 0;            // lines in the level's band
   std::vector<int> locations;
   Eigen::VectorXd shape;         // realised first singular vector, unit max magnitude
   Eigen::VectorXd shape_stderr;  // standard error per entry from the band fit (0: unknown)
