@@ -8,6 +8,7 @@ add_library(perch_modal
   src/analysis.cpp
   src/beam_theory.cpp
   src/fdd.cpp
+  src/mission_log.cpp
   src/positions.cpp
   src/record.cpp
   src/report.cpp

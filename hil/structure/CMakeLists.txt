@@ -7,7 +7,6 @@ add_library(perch_structure
   src/beam_sim.cpp
   src/butterworth.cpp
   src/experiment.cpp
-  src/mission_positions.cpp
   src/modal_oscillator.cpp
   src/record_csv.cpp
   src/sensor_node.cpp)
@@ -16,5 +15,6 @@ target_link_libraries(perch_structure PUBLIC Eigen3::Eigen PRIVATE nlohmann_json
 perch_target_warnings(perch_structure)
 
 add_executable(perch-hil-beam apps/perch_hil_beam.cpp)
-target_link_libraries(perch-hil-beam PRIVATE perch_structure nlohmann_json::nlohmann_json)
+# The mission logs are read by the analysis' parser (one parser for both programs).
+target_link_libraries(perch-hil-beam PRIVATE perch_structure perch_modal nlohmann_json::nlohmann_json)
 perch_target_warnings(perch-hil-beam)

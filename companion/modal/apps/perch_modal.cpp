@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "perch/modal/analysis.hpp"
+#include "perch/modal/mission_log.hpp"
 #include "perch/modal/report.hpp"
 
 namespace pm = perch::modal;
@@ -23,6 +24,11 @@ constexpr const char* kUsage = R"(usage: perch-modal [options] RECORD.csv [RECOR
   --out DIR               write DIR/modal.json and the plots (default: print the summary only)
   --positions F           sensor positions per location (perch-positions v1 JSON), e.g. the
                           registration log; default: the positions in the records' headers
+  --mission-log F         positions from a mission's log (repeatable, later files win): JSON
+                          lines with "registered"/"landed" events or registration records, a
+                          mission summary JSON, or a perch-positions file (README)
+  --mission-positions S   registered (default: what registration measured) | landed (the HIL's
+                          ground truth of the touchdowns, for scoring)
   --segment-length N      Welch segment length, samples (default 2048)
   --resolution-hz R       alternative: segment length = round(fs / R)
   --overlap X             segment overlap fraction (default 0.5)
@@ -91,7 +97,8 @@ std::string quote(const std::string& s) {
 int main(int argc, char** argv) {
   pm::AnalysisOptions o;
   std::string out_dir, positions_path, plot_script, python;
-  std::vector<std::string> record_paths;
+  std::vector<std::string> record_paths, mission_logs;
+  std::string mission_positions = "registered";
   bool plots = true;
   double resolution_hz = 0.0;
 
@@ -103,6 +110,14 @@ int main(int argc, char** argv) {
   options["--positions"] = [&](const std::string& v) {
     positions_path = v;
     return !v.empty();
+  };
+  options["--mission-log"] = [&](const std::string& v) {
+    mission_logs.push_back(v);
+    return !v.empty();
+  };
+  options["--mission-positions"] = [&](const std::string& v) {
+    mission_positions = v;
+    return v == "registered" || v == "landed";
   };
   options["--segment-length"] = [&](const std::string& v) {
     return parse_int(v, &o.welch.segment_length);
@@ -190,6 +205,20 @@ int main(int argc, char** argv) {
     pm::Result<pm::PositionMap> p = pm::load_positions(positions_path);
     if (!p.ok()) return fail(p.error().message);
     positions = p.value();
+  }
+  if (!mission_logs.empty()) {
+    if (!positions_path.empty()) return fail("give --positions or --mission-log, not both");
+    pm::Result<pm::MissionPositions> m = pm::load_mission_logs(mission_logs);
+    if (!m.ok()) return fail(m.error().message);
+    const bool landed = mission_positions == "landed";
+    positions = landed ? m.value().landed : m.value().registered;
+    if (positions.empty()) {
+      std::string files;
+      for (const std::string& f : mission_logs)
+        files += (files.empty() ? "" : ", ") + f;
+      return fail(files + ": no \"" + mission_positions + "\" position in the mission log");
+    }
+    o.positions_source = std::string("mission log (") + mission_positions + ")";
   }
   const pm::Result<pm::ModalAnalysis> a = pm::analyse(records, positions, o);
   if (!a.ok()) return fail(a.error().message);

@@ -100,12 +100,12 @@ Result<ModalAnalysis> analyse(const std::vector<Record>& records, const Position
     }
   }
   for (const auto& [loc, x] : positions) {
-    if (pos.count(loc) != 0) pos[loc] = {x, "positions file"};
+    if (pos.count(loc) != 0) pos[loc] = {x, o.positions_source};
   }
   for (const auto& [loc, p] : pos) {
     if (positions.count(loc) == 0 && !positions.empty()) {
-      out.warnings.push_back("location " + std::to_string(loc) +
-                             ": not in the positions file, using the record header's position");
+      out.warnings.push_back("location " + std::to_string(loc) + ": not in the " +
+                             o.positions_source + ", using the record header's position");
     }
     if (!(p.first > 0.0 && p.first < o.theory.length_m)) {
       std::ostringstream os;

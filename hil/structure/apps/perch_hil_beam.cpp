@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "perch/modal/mission_log.hpp"
 #include "perch/structure/experiment.hpp"
 #include "perch/structure/record_csv.hpp"
 
@@ -178,9 +179,10 @@ int main(int argc, char** argv) {
   ps::MissionPositions mission;
   const ps::MissionPositions* mission_ptr = nullptr;
   if (!mission_path.empty()) {
-    std::ifstream in(mission_path);
-    if (!in) return fail("cannot open mission log " + mission_path);
-    if (!ps::parse_mission_positions(in, mission_path, &mission, &error)) return fail(error);
+    const auto log = perch::modal::load_mission_logs({mission_path});
+    if (!log.ok()) return fail(log.error().message);
+    mission.true_pos_m = log.value().landed;
+    mission.registered_pos_m = log.value().registered;
     mission_ptr = &mission;
   }
   if (const std::string why = ps::validate(c, mission_ptr); !why.empty()) return fail(why);

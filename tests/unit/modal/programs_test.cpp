@@ -109,6 +109,61 @@ TEST_F(Programs, MissionLogGivesTheLandingAndRegisteredPositions) {
   EXPECT_NEAR(reg["positions"][1]["pos_along_beam_m"].get<double>(), 0.93, 0.05);
 }
 
+TEST_F(Programs, PerchModalTakesThePositionsFromTheMissionLog) {
+  const fs::path out = dir_ / "beam";
+  ProgramRun r = run(bin("perch-hil-beam") + " --out " + out.string() + " --duration-s 60", dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path log = dir_ / "mission.jsonl";
+  std::ofstream(log) << R"({"event": "landed", "location": 1, "true_pos_along_beam_m": 0.47})"
+                        "\n"
+                     << R"({"event": "registered", "location": 1, "pos_along_beam_m": 0.465})"
+                        "\n"
+                     << R"({"type": "registration", "location": "R1", "pad": "L2", )"
+                        R"("along_axis_m": 0.93})"
+                        "\n"
+                     << R"({"event": "landed", "location": "L3", "true_pos_along_beam_m": 1.35})"
+                        "\n";
+  const std::string records = (out / "setup1.csv").string() + " " + (out / "setup2.csv").string();
+  r = run(bin("perch-modal") + " " + records + " --no-plots --mission-log " + log.string() +
+              " --out " + (out / "m").string(),
+          dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json report = load_json(out / "m" / "modal.json");
+  nlohmann::json table = report["modes"][0]["table"];
+  ASSERT_EQ(table.size(), 3u);
+  EXPECT_DOUBLE_EQ(table[0]["pos_along_beam_m"].get<double>(), 0.465);
+  EXPECT_EQ(table[0]["position_source"], "mission log (registered)");
+  EXPECT_DOUBLE_EQ(table[1]["pos_along_beam_m"].get<double>(), 0.93);
+  // Location 3 was not registered: the record header's (nominal) position, with a warning.
+  EXPECT_EQ(table[2]["position_source"], "record header");
+  EXPECT_NE(report["warnings"].dump().find("location 3: not in the mission log (registered)"),
+            std::string::npos)
+      << report["warnings"].dump();
+
+  r = run(bin("perch-modal") + " " + records + " --no-plots --mission-positions landed " +
+              "--mission-log " + log.string() + " --out " + (out / "t").string(),
+          dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  table = load_json(out / "t" / "modal.json")["modes"][0]["table"];
+  EXPECT_DOUBLE_EQ(table[0]["pos_along_beam_m"].get<double>(), 0.47);
+  EXPECT_DOUBLE_EQ(table[2]["pos_along_beam_m"].get<double>(), 1.35);
+  EXPECT_EQ(table[2]["position_source"], "mission log (landed)");
+
+  r = run(bin("perch-modal") + " " + records + " --mission-log " + log.string() + " --positions " +
+              (out / "true_positions.json").string(),
+          dir_);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("give --positions or --mission-log, not both"), std::string::npos) << r.err;
+  const fs::path empty = dir_ / "empty.jsonl";
+  std::ofstream(empty) << R"({"event": "takeoff"})"
+                       << "\n";
+  r = run(bin("perch-modal") + " " + records + " --mission-log " + empty.string(), dir_);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(empty.string() + ": no \"registered\" position in the mission log"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST_F(Programs, BadArgumentsAndInputsAreNamed) {
   ProgramRun r = run(bin("perch-hil-beam") + " --setups 1,x --out " + (dir_ / "o").string(), dir_);
   EXPECT_EQ(r.status, 2);

@@ -64,6 +64,7 @@ struct AnalysisOptions {
   double power_bandwidths = 5.0;  // modal power band half-width, in units of zeta f
   bool shape_average = true;
   bool extrapolate = true;
+  std::string positions_source = "positions file";  // names the positions in the table
 };
 
 struct SetupModeEstimate {

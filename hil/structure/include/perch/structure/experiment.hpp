@@ -16,9 +16,15 @@
 
 #include "perch/structure/beam.hpp"
 #include "perch/structure/beam_sim.hpp"
-#include "perch/structure/mission_positions.hpp"
 
 namespace perch::structure {
+
+// Positions per location from a mission (read by perch::modal::load_mission_logs, the one
+// parser of the mission logs; see companion/modal/include/perch/modal/mission_log.hpp).
+struct MissionPositions {
+  std::map<int, double> true_pos_m;        // by location: where the sensor landed (HIL truth)
+  std::map<int, double> registered_pos_m;  // by location: what registration measured
+};
 
 struct LocationTruth {
   int location = 0;
