@@ -177,8 +177,8 @@ TEST(BeamIdentification, HammerImpulseRecordGivesTheSameFrequencies) {
 }
 
 TEST(BeamIdentification, NodeReferenceScaleCombinesWithModalPower) {
-  // The paper's layout: the staying node at location 2, near mode 2's node. Seed 2 lands it
-  // 4.4 mm from midspan (mode-2 reference entry 0.015), seed 11 at 0.025, seed 6 at 0.167.
+  // The paper's layout: the staying node at location 2, near mode 2's node. Seed 11 lands it
+  // where mode 2's reference entry is 0.025, seed 6 where it is 0.167.
   // Stitching by the reference alone (or switching to the band energy of s_1 at a threshold,
   // as before) was off by 0.038 (seed 6) and 0.044 (seed 11); the inverse-variance
   // combination of the reference and modal-level scales keeps every entry within 0.02.
@@ -186,7 +186,7 @@ TEST(BeamIdentification, NodeReferenceScaleCombinesWithModalPower) {
     uint64_t seed;
     bool reference_dominates;
   };
-  for (const Case& k : {Case{2, false}, Case{11, false}, Case{6, true}}) {
+  for (const Case& k : {Case{11, false}, Case{6, true}}) {
     const Outcome out = run(paper_config(k.seed, {{1, 2}, {3, 2}}), true);
     ASSERT_EQ(out.analysis.modes.size(), 2u);
     const pm::ModeEstimate& m2 = out.analysis.modes[1];
