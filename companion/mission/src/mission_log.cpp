@@ -147,6 +147,7 @@ nlohmann::json to_json(const MissionSummary& s) {
     } else {
       k["pad_estimate_ned_m"] = nullptr;
     }
+    k["registration"] = l.registration ? to_json(*l.registration) : nlohmann::json(nullptr);
     j["locations"].push_back(k);
   }
   return j;
@@ -204,35 +205,95 @@ void MissionLog::record(std::uint64_t now_us, const Mission& mission, const Step
   }
 }
 
-void MissionLog::record_registration(std::uint64_t now_us, const std::string& location,
-                                     const std::string& target, const Registration& registration) {
-  const Eigen::Vector3d& p = registration.sensor_structure_m;
+nlohmann::json to_json(const RegistrationRecord& r) {
+  const Eigen::Vector3d& p = r.registration.sensor_structure_m;
   nlohmann::json j;
+  j["location"] = r.location;
+  j["target"] = r.target;
+  j["sensor_structure_m"] = {p.x(), p.y(), p.z()};
+  j["references_used"] = r.registration.references_used;
+  j["spread_m"] = r.registration.spread_m;
+  j["frames"] = r.frames;
+  j["pad"] = r.pad;
+  if (r.sensor_pad_m) {
+    j["sensor_pad_m"] = {r.sensor_pad_m->x(), r.sensor_pad_m->y(), r.sensor_pad_m->z()};
+  } else {
+    j["sensor_pad_m"] = nullptr;
+  }
+  j["along_axis_m"] = or_null(r.along_axis_m);
+  return j;
+}
+
+void MissionLog::record_registration(std::uint64_t now_us, const RegistrationRecord& record) {
+  nlohmann::json j = to_json(record);
   j["type"] = "registration";
   j["time_us"] = now_us;
-  j["location"] = location;
-  j["target"] = target;
-  j["sensor_structure_m"] = {p.x(), p.y(), p.z()};
-  j["references_used"] = registration.references_used;
-  j["spread_m"] = registration.spread_m;
   jsonl_ << j.dump() << '\n';
+  registrations_.push_back(record);
   if (console_ != nullptr) {
-    char line[160];
+    const Eigen::Vector3d& p = record.registration.sensor_structure_m;
+    char line[200];
     std::snprintf(line, sizeof line,
-                  "registered %s at %s: (%.4f, %.4f, %.4f) m, %d refs, spread %.4f m",
-                  target.c_str(), location.c_str(), p.x(), p.y(), p.z(),
-                  registration.references_used, registration.spread_m);
-    *console_ << line << '\n';
+                  "registered %s at %s: (%.4f, %.4f, %.4f) m, %d frames, %d refs, spread %.4f m",
+                  record.target.c_str(), record.location.c_str(), p.x(), p.y(), p.z(),
+                  record.frames, record.registration.references_used, record.registration.spread_m);
+    *console_ << line;
+    if (record.sensor_pad_m) {
+      std::snprintf(line, sizeof line, ", on %s (%.4f, %.4f) m", record.pad.c_str(),
+                    record.sensor_pad_m->x(), record.sensor_pad_m->y());
+      *console_ << line;
+    }
+    if (record.along_axis_m) {
+      std::snprintf(line, sizeof line, ", %.4f m along the axis", *record.along_axis_m);
+      *console_ << line;
+    }
+    *console_ << '\n';
   }
 }
 
 MissionSummary MissionLog::finish(std::uint64_t now_us, const Mission& mission,
                                   const std::vector<std::optional<float>>& landing_error_m) {
-  const MissionSummary s = summarize(mission, start_us_, now_us, landing_error_m);
+  MissionSummary s = summarize(mission, start_us_, now_us, landing_error_m);
+  for (LocationSummary& l : s.locations) {
+    for (const RegistrationRecord& r : registrations_) {
+      if (r.location == l.name) l.registration = r;
+    }
+  }
   jsonl_ << to_json(s).dump() << '\n';
   jsonl_.flush();
   if (console_ != nullptr) *console_ << summary_table(s);
   return s;
+}
+
+}  // namespace perch::mission
+
+namespace perch::mission {
+
+std::variant<int, std::string> first_unfinished_location(std::istream& log,
+                                                         const MissionConfig& config) {
+  std::vector<bool> finished(config.locations.size(), false);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(log, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (!j.is_object()) return "line " + std::to_string(line_no) + ": not a JSON object";
+    if (!j.contains("type") || !j.contains("event") || !j["event"].is_string()) continue;
+    if (j["type"] != "event") continue;
+    const std::string event = j["event"].get<std::string>();
+    for (const char* verb : {"left ", "registered ", "skipped "}) {
+      const std::string prefix = verb;
+      if (event.rfind(prefix, 0) != 0) continue;
+      for (std::size_t i = 0; i < config.locations.size(); ++i) {
+        if (event.substr(prefix.size()) == config.locations[i].name) finished[i] = true;
+      }
+    }
+  }
+  int first = 0;
+  while (first < static_cast<int>(finished.size()) && finished[static_cast<std::size_t>(first)])
+    ++first;
+  return first;
 }
 
 }  // namespace perch::mission

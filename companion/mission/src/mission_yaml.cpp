@@ -304,7 +304,10 @@ FleetLoad parse_fleet(const std::string& yaml_text, const std::string& file,
     vr.integer(node, "", "top_tag_id", v.top_tag_id, false, [](int id) {
       return id >= 0 && id < 587 ? "" : "tag36h11 ids are 0..586, got " + std::to_string(id);
     });
-    MissionLoad m = read_mission(vr, node, base_dir, {"top_tag_id"});
+    vr.number(node, "", "top_tag_side_m", v.top_tag_side_m, false, positive);
+    vr.number(node, "", "top_tag_height_m", v.top_tag_height_m, false, non_negative);
+    MissionLoad m =
+        read_mission(vr, node, base_dir, {"top_tag_id", "top_tag_side_m", "top_tag_height_m"});
     for (ConfigError e : vr.errors()) {
       e.key = prefix + e.key;
       r.errors().push_back(e);

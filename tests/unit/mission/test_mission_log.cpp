@@ -143,18 +143,57 @@ TEST(MissionLog, RegistrationRecord) {
   std::stringstream jsonl;
   std::stringstream console;
   MissionLog log(jsonl, &console);
-  Registration r;
-  r.sensor_structure_m = {0.456, 0.001, -0.002};
-  r.references_used = 5;
-  r.spread_m = 0.004;
-  log.record_registration(12'000'000, "R1", "uav1", r);
+  RegistrationRecord rec;
+  rec.location = "R1";
+  rec.target = "uav1";
+  rec.registration.sensor_structure_m = {0.456, 0.001, -0.002};
+  rec.registration.references_used = 5;
+  rec.registration.spread_m = 0.004;
+  rec.frames = 12;
+  rec.pad = "L2";
+  rec.sensor_pad_m = Eigen::Vector3d(-0.457, 0.001, -0.002);
+  rec.along_axis_m = 0.456;
+  log.record_registration(12'000'000, rec);
   const nlohmann::json j = nlohmann::json::parse(jsonl.str());
   EXPECT_EQ(j.at("type"), "registration");
   EXPECT_EQ(j.at("target"), "uav1");
   EXPECT_DOUBLE_EQ(j.at("sensor_structure_m")[0].get<double>(), 0.456);
   EXPECT_EQ(j.at("references_used").get<int>(), 5);
+  EXPECT_EQ(j.at("frames").get<int>(), 12);
+  EXPECT_EQ(j.at("pad"), "L2");
+  EXPECT_DOUBLE_EQ(j.at("sensor_pad_m")[0].get<double>(), -0.457);
+  EXPECT_DOUBLE_EQ(j.at("along_axis_m").get<double>(), 0.456);
   EXPECT_EQ(console.str(),
-            "registered uav1 at R1: (0.4560, 0.0010, -0.0020) m, 5 refs, spread 0.0040 m\n");
+            "registered uav1 at R1: (0.4560, 0.0010, -0.0020) m, 12 frames, 5 refs, spread "
+            "0.0040 m, on L2 (-0.4570, 0.0010) m, 0.4560 m along the axis\n");
+}
+
+TEST(MissionLog, FirstUnfinishedLocationReadsThePreviousLog) {
+  MissionConfig c;
+  for (const char* n : {"L1", "L2", "L3"}) {
+    Location l;
+    l.name = n;
+    c.locations.push_back(l);
+  }
+  std::stringstream log;
+  log << R"({"type":"event","time_us":1,"event":"landed L1"})" << '\n'
+      << R"({"type":"event","time_us":2,"event":"left L1"})" << '\n'
+      << R"({"type":"event","time_us":3,"event":"landed L2"})" << '\n';
+  const auto first = first_unfinished_location(log, c);
+  ASSERT_TRUE(std::holds_alternative<int>(first));
+  EXPECT_EQ(std::get<int>(first), 1);  // landed on L2 but never left: fly it again
+
+  std::stringstream done;
+  done << R"({"type":"event","time_us":1,"event":"skipped L1"})" << '\n'
+       << R"({"type":"event","time_us":2,"event":"left L2"})" << '\n'
+       << R"({"type":"event","time_us":3,"event":"left L3"})" << '\n';
+  EXPECT_EQ(std::get<int>(first_unfinished_location(done, c)), 3);
+
+  std::stringstream bad;
+  bad << R"({"type":"event","time_us":1,"event":"left L1"})" << '\n' << "not json\n";
+  const auto err = first_unfinished_location(bad, c);
+  ASSERT_TRUE(std::holds_alternative<std::string>(err));
+  EXPECT_EQ(std::get<std::string>(err), "line 2: not a JSON object");
 }
 
 }  // namespace

@@ -17,9 +17,11 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <istream>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "perch/mission/inputs.hpp"
@@ -32,6 +34,20 @@ nlohmann::json transition_record(const Transition& t, const MissionConfig& confi
                                  const VehicleStatus& vehicle);
 std::string console_line(const Transition& t, const MissionConfig& config,
                          const VehicleStatus& vehicle, std::uint64_t start_us);
+
+// A landed vehicle's sensor registered from a hover over it (what the modal
+// analysis uses). Structure frame S = the site frame of the fleet file.
+struct RegistrationRecord {
+  std::string location;                         // the register location (e.g. "R1")
+  std::string target;                           // what was registered (e.g. "top tag 100")
+  Registration registration;                    // p_S (mean over frames), pads per frame, spread
+  int frames = 0;                               // frames that registered
+  std::string pad;                              // the structure pad nearest the sensor
+  std::optional<Eigen::Vector3d> sensor_pad_m;  // in that pad's frame
+  std::optional<double> along_axis_m;           // along the structure axis
+};
+
+nlohmann::json to_json(const RegistrationRecord& record);
 
 // Per location: result, reason, times, battery used, the vision estimate of
 // the landing point versus the touchdown position and, when the caller knows
@@ -47,7 +63,8 @@ struct LocationSummary {
   std::optional<double> battery_used_pct;    // left for it -> touchdown
   std::optional<double> vision_offset_m;     // touchdown vs vision landing point (self-check)
   std::optional<Vec3f> pad_estimate_ned_m;
-  std::optional<double> landing_error_m;  // from the truth, when known (HIL)
+  std::optional<double> landing_error_m;           // from the truth, when known (HIL)
+  std::optional<RegistrationRecord> registration;  // register locations
 };
 
 struct MissionSummary {
@@ -78,9 +95,10 @@ class MissionLog {
               const StepOutput& output);
   // A registration of a landed UAV's sensor (what the modal analysis uses):
   // {"type":"registration","time_us":..,"location":..,"target":..,
-  //  "sensor_structure_m":[x,y,z],"references_used":n,"spread_m":..}
-  void record_registration(std::uint64_t now_us, const std::string& location,
-                           const std::string& target, const Registration& registration);
+  //  "sensor_structure_m":[x,y,z],"references_used":n,"spread_m":..,
+  //  "frames":n,"pad":..,"sensor_pad_m":[x,y,z]|null,"along_axis_m":..|null}
+  // It is also kept for the summary of its location.
+  void record_registration(std::uint64_t now_us, const RegistrationRecord& record);
   // Write the summary record (and the table to the console).
   MissionSummary finish(std::uint64_t now_us, const Mission& mission,
                         const std::vector<std::optional<float>>& landing_error_m = {});
@@ -92,6 +110,14 @@ class MissionLog {
   std::uint64_t start_us_ = 0;
   std::uint64_t last_sample_us_ = 0;
   bool started_ = false;
+  std::vector<RegistrationRecord> registrations_;
 };
+
+// After a companion restart: the first location of `config` not finished in
+// a previous JSON-lines log (finished = "left", "registered" or "skipped"
+// event; a location landed on but not left is flown again, so its dwell is
+// complete). Lines that are not JSON objects are errors naming their line.
+std::variant<int, std::string> first_unfinished_location(std::istream& log,
+                                                         const MissionConfig& config);
 
 }  // namespace perch::mission

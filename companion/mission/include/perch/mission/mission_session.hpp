@@ -47,6 +47,8 @@ class MissionSession {
 
   const Mission& mission() const { return mission_; }
   const MavlinkAdapter& adapter() const { return adapter_; }
+  // For records the session does not make itself (registrations).
+  MissionLog& log() { return log_; }
 
  private:
   Mission mission_;

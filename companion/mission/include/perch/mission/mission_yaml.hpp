@@ -27,7 +27,9 @@ MissionLoad load_mission_file(const std::string& path);
 // -home_ned_m. `home_site_ned_m` keeps the home in the site frame.
 struct VehicleMission {
   std::string name;
-  int top_tag_id = -1;  // tag on the vehicle's top, seen by others (-1: none)
+  int top_tag_id = -1;             // tag on the vehicle's top, seen by others (-1: none)
+  float top_tag_side_m = 0.10F;    // its black border's outer side
+  float top_tag_height_m = 0.10F;  // above the surface the vehicle stands on
   std::array<float, 3> home_site_ned_m{};
   MissionConfig config;
 };

@@ -1,0 +1,296 @@
+#include "perch/companion/mission_companion.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace perch::companion {
+
+namespace {
+
+bool vision_active(mission::State s) {
+  switch (s) {
+    case mission::State::kPreflight:
+    case mission::State::kTransit:
+    case mission::State::kSearch:
+    case mission::State::kApproach:
+    case mission::State::kAlignYaw:
+    case mission::State::kRegister:
+    case mission::State::kPrecisionLand:
+    case mission::State::kReacquire:
+      return true;
+    default:
+      return false;
+  }
+}
+
+Eigen::Isometry3d isometry(const PadPose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = pose.rotation_camera_from_pad;
+  t.translation() = pose.landing_point_camera_m;
+  return t;
+}
+
+}  // namespace
+
+struct MissionCompanion::Impl {
+  Impl(MissionCompanionConfig c, std::ostream& jsonl, std::ostream* console, int first_location,
+       std::vector<Pipeline> p, SensorRegistrar r)
+      : config(std::move(c)),
+        session(config.vehicle.config, config.adapter, jsonl, console, first_location),
+        link(config.link),
+        pipelines(std::move(p)),
+        registrar(std::move(r)) {}
+
+  void step(int64_t now_us, std::vector<uint8_t>& out);
+  void follow_registration(int64_t now_us);
+  std::optional<NavState> nav_at(int64_t capture_us, int64_t now_us);
+
+  MissionCompanionConfig config;
+  mission::MissionSession session;
+  LinkCore link;
+  NavHistory nav;
+  std::vector<Pipeline> pipelines;  // one per location
+  SensorRegistrar registrar;
+
+  std::vector<uint8_t> rx;                    // since the last step
+  std::vector<mission::PadObservation> pads;  // since the last step
+  std::vector<std::string> events_in;
+  std::vector<std::string> events_out;
+  int64_t last_frame_us = 0;
+  std::optional<int64_t> next_step_us;
+  bool start_sent = false;
+  bool abort_requested = false;
+  bool measurement_done = false;
+  bool streaming = false;
+  int stream_location = -1;
+  std::vector<SensorRegistration> registrations;
+  MissionCompanionHealth counts;
+};
+
+Expected<MissionCompanion> MissionCompanion::create(MissionCompanionConfig config,
+                                                    std::ostream& jsonl, std::ostream* console,
+                                                    int first_location) {
+  const auto& locations = config.vehicle.config.locations;
+  if (config.location_pads.size() != locations.size()) {
+    return make_error("mission companion: " + std::to_string(config.location_pads.size()) +
+                      " pads for " + std::to_string(locations.size()) + " locations");
+  }
+  if (first_location < 0 || first_location > static_cast<int>(locations.size())) {
+    return make_error("mission companion: first location " + std::to_string(first_location) +
+                      " outside 0.." + std::to_string(locations.size()));
+  }
+  if (config.mission_period_us <= 0) {
+    return make_error("mission companion: mission_period_us must be > 0");
+  }
+  std::vector<Pipeline> pipelines;
+  for (std::size_t i = 0; i < locations.size(); ++i) {
+    auto p = Pipeline::create(config.calib, config.location_pads[i], config.mount, config.pipeline);
+    if (!p) return make_error("location " + locations[i].name + ": " + p.error());
+    pipelines.push_back(std::move(p.value()));
+  }
+  auto registrar =
+      SensorRegistrar::create(config.structure, config.axis, config.sensor_in_top_tag_m,
+                              config.pipeline.detector, config.pipeline.pose);
+  if (!registrar) return make_error(registrar.error());
+  // The mission adapter sends this companion's HEARTBEAT; the link core only
+  // its first one (then TIMESYNC and LANDING_TARGET).
+  config.link.heartbeat_period_us = std::numeric_limits<int64_t>::max() / 4;
+  return MissionCompanion(std::make_unique<Impl>(std::move(config), jsonl, console, first_location,
+                                                 std::move(pipelines),
+                                                 std::move(registrar.value())));
+}
+
+MissionCompanion::MissionCompanion(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+MissionCompanion::MissionCompanion(MissionCompanion&&) noexcept = default;
+MissionCompanion& MissionCompanion::operator=(MissionCompanion&&) noexcept = default;
+MissionCompanion::~MissionCompanion() = default;
+
+void MissionCompanion::on_fc_bytes(const uint8_t* data, std::size_t n, int64_t now_us) {
+  impl_->link.on_bytes(data, n, now_us);
+  impl_->nav.on_bytes(data, n);
+  impl_->rx.insert(impl_->rx.end(), data, data + n);
+}
+
+bool MissionCompanion::wants_frame(int64_t /*now_us*/) const {
+  return vision_active(impl_->session.mission().state());
+}
+
+std::optional<NavState> MissionCompanion::Impl::nav_at(int64_t capture_us, int64_t now_us) {
+  const auto fc_us = link.timesync().to_fc_us(capture_us, now_us);
+  if (!fc_us) {
+    ++counts.nav_unsynced;
+    return nav.newest();
+  }
+  return nav.at(*fc_us, config.nav_match_us);
+}
+
+std::vector<uint8_t> MissionCompanion::on_frame(const cv::Mat& gray, int64_t capture_us,
+                                                int64_t now_us) {
+  Impl& m = *impl_;
+  ++m.counts.frames_in;
+  m.last_frame_us = std::max(m.last_frame_us, capture_us);
+  const mission::Mission& mission = m.session.mission();
+  const int loc = mission.location_index();
+  if (!vision_active(mission.state()) || loc < 0 || loc >= static_cast<int>(m.pipelines.size())) {
+    ++m.counts.frames_idle;
+    return {};
+  }
+  const std::optional<NavState> nav = m.nav_at(capture_us, now_us);
+  std::optional<Eigen::Quaterniond> attitude;
+  if (nav) attitude = nav->world_from_body;
+  Pipeline& pipeline = m.pipelines[static_cast<std::size_t>(loc)];
+  ++m.counts.frames_processed;
+  const FrameResult r = pipeline.process(gray, capture_us, attitude);
+  if (!r.ok()) return {};
+
+  std::vector<uint8_t> out;
+  if (m.streaming && m.stream_location == loc) {
+    out = m.link.landing_target(r, pipeline.pad(), now_us);
+    if (!out.empty()) ++m.counts.landing_targets;
+  }
+  if (!nav) {
+    ++m.counts.poses_without_nav;
+    return out;
+  }
+  const Eigen::Matrix3d world_from_body = nav->world_from_body.toRotationMatrix();
+  const Eigen::Vector3d pad_ned =
+      nav->pos_ned_m + world_from_body * (config().mount.lever_arm_body_m + r.landing_point_body_m);
+  const Eigen::Matrix3d world_from_pad = world_from_body * r.pad_in_body.toRotationMatrix();
+  mission::PadObservation o;
+  o.capture_time_us = static_cast<std::uint64_t>(std::max<int64_t>(capture_us, 0));
+  o.tag_ids = r.estimate.tag_ids;
+  o.pad_pos_ned_m = {static_cast<float>(pad_ned.x()), static_cast<float>(pad_ned.y()),
+                     static_cast<float>(pad_ned.z())};
+  o.pad_yaw_rad = static_cast<float>(std::atan2(world_from_pad(1, 0), world_from_pad(0, 0)));
+  m.pads.push_back(o);
+  ++m.counts.poses;
+
+  if (mission.state() == mission::State::kRegister && m.registrar.active()) {
+    // Level pads: their z is NED down, in the camera frame.
+    const Eigen::Vector3d normal_camera = m.config.mount.rotation_body_from_camera.transpose() *
+                                          (world_from_body.transpose() * Eigen::Vector3d::UnitZ());
+    m.registrar.add_frame(gray, pipeline.calibration(), isometry(r.estimate.pose), normal_camera);
+  }
+  return out;
+}
+
+void MissionCompanion::Impl::step(int64_t now_us, std::vector<uint8_t>& out) {
+  mission::CompanionState cs;
+  cs.pads.swap(pads);
+  cs.last_frame_us = static_cast<std::uint64_t>(std::max<int64_t>(last_frame_us, 0));
+  cs.time_synced = link.timesync().estimate(now_us).source == ClockSource::kTimesync;
+  cs.start_requested = config.auto_start && !start_sent;
+  start_sent = true;
+  cs.abort_requested = abort_requested;
+  cs.measurement_done = measurement_done;
+  abort_requested = false;
+  measurement_done = false;
+  cs.events.swap(events_in);
+  const mission::TickResult r =
+      session.tick(static_cast<std::uint64_t>(std::max<int64_t>(now_us, 0)), rx, cs);
+  rx.clear();
+  out.insert(out.end(), r.bytes.begin(), r.bytes.end());
+  for (const mission::LandingTargetStreamIntent& s : r.landing_target_stream) {
+    streaming = s.enable;
+    stream_location = s.location_index;
+  }
+  for (const std::string& e : r.events)
+    events_out.push_back(config.vehicle.name + " " + e);
+  follow_registration(now_us);
+}
+
+void MissionCompanion::Impl::follow_registration(int64_t now_us) {
+  const mission::Mission& mission = session.mission();
+  const bool hovering = mission.state() == mission::State::kRegister;
+  if (hovering && !registrar.active()) {
+    const auto i = static_cast<std::size_t>(mission.location_index());
+    const PadLayout& target = config.location_pads[i];
+    registrar.begin(config.vehicle.config.locations[i].name, target.name);
+  } else if (!hovering && registrar.active()) {
+    if (auto rec = registrar.end()) {
+      session.log().record_registration(static_cast<std::uint64_t>(std::max<int64_t>(now_us, 0)),
+                                        *rec);
+      registrations.push_back(*rec);
+      ++counts.registrations;
+    }
+  }
+}
+
+std::vector<uint8_t> MissionCompanion::tick(int64_t now_us) {
+  Impl& m = *impl_;
+  std::vector<uint8_t> out = m.link.poll(now_us);
+  if (!m.next_step_us || now_us >= *m.next_step_us) {
+    m.next_step_us = now_us + m.config.mission_period_us;
+    m.step(now_us, out);
+  }
+  return out;
+}
+
+void MissionCompanion::on_event(const std::string& event) {
+  impl_->events_in.push_back(event);
+}
+
+std::vector<std::string> MissionCompanion::take_events() {
+  std::vector<std::string> out;
+  out.swap(impl_->events_out);
+  return out;
+}
+
+void MissionCompanion::request_abort() {
+  impl_->abort_requested = true;
+}
+
+void MissionCompanion::report_measurement_done() {
+  impl_->measurement_done = true;
+}
+
+bool MissionCompanion::finished() const {
+  return impl_->session.mission().finished();
+}
+
+mission::MissionSummary MissionCompanion::finish(
+    int64_t now_us, const std::vector<std::optional<float>>& landing_error_m) {
+  Impl& m = *impl_;
+  if (m.registrar.active()) {
+    if (auto rec = m.registrar.end()) {
+      m.session.log().record_registration(static_cast<std::uint64_t>(std::max<int64_t>(now_us, 0)),
+                                          *rec);
+      m.registrations.push_back(*rec);
+      ++m.counts.registrations;
+    }
+  }
+  return m.session.finish(static_cast<std::uint64_t>(std::max<int64_t>(now_us, 0)),
+                          landing_error_m);
+}
+
+MissionCompanionHealth MissionCompanion::health(int64_t now_us) const {
+  const Impl& m = *impl_;
+  MissionCompanionHealth h = m.counts;
+  h.fc_alive = m.link.fc_alive(now_us);
+  h.clock = m.link.timesync().estimate(now_us);
+  h.state = m.session.mission().state();
+  h.location_index = m.session.mission().location_index();
+  if (h.location_index >= 0 && h.location_index < static_cast<int>(m.pipelines.size())) {
+    h.pipeline = m.pipelines[static_cast<std::size_t>(h.location_index)].counters();
+  }
+  h.link = m.link.counters();
+  return h;
+}
+
+const mission::Mission& MissionCompanion::mission() const {
+  return impl_->session.mission();
+}
+const MissionCompanionConfig& MissionCompanion::config() const {
+  return impl_->config;
+}
+const LinkCore& MissionCompanion::link() const {
+  return impl_->link;
+}
+const NavHistory& MissionCompanion::nav() const {
+  return impl_->nav;
+}
+const std::vector<SensorRegistration>& MissionCompanion::registrations() const {
+  return impl_->registrations;
+}
+
+}  // namespace perch::companion
