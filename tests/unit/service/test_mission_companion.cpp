@@ -1,0 +1,183 @@
+// MissionCompanion flying a whole mission: real vision (renderer ->
+// libapriltag -> multi-tag PnP), real MAVLink bytes both ways, a kinematic
+// flight controller. Nothing of the companion is mocked.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "fc_world.hpp"
+#include "perch/companion/mission_companion.hpp"
+#include "world_setup.hpp"
+
+namespace perch::companion::testing {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct OneLanding {
+  PadLayout pad = beam_pad(1);
+  // The pad lies off its approximate position and rotated: the search must
+  // find it and the vehicle align with it.
+  Eigen::Vector3d pad_ned_m{1.62, 0.18, 0.0};
+  double pad_yaw_rad = 25.0 * kPi / 180.0;
+
+  MissionCompanionConfig config() const {
+    mission::MissionConfig m = ground_mission();
+    m.locations.push_back(land_at("L1", {1.5F, 0.3F, 0.0F}, pad, 2.0F));
+    return companion_config("uav1", m, {pad});
+  }
+  render::Scene scene() const {
+    render::Scene s;
+    s.pads.push_back({pad, placed(pad_ned_m, pad_yaw_rad), 0.02});
+    return s;
+  }
+};
+
+std::vector<nlohmann::json> records(const std::string& jsonl, const std::string& type) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(jsonl);
+  std::string line;
+  while (std::getline(in, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j.at("type") == type) out.push_back(j);
+  }
+  return out;
+}
+
+TEST(MissionCompanion, FliesALandingMissionWithRealVision) {
+  const OneLanding setup;
+  std::ostringstream jsonl;
+  auto c = MissionCompanion::create(setup.config(), jsonl, nullptr);
+  ASSERT_TRUE(c.ok()) << c.error();
+  MissionCompanion& mc = c.value();
+  FcWorld world(setup.config().calib, setup.config().mount, setup.scene());
+
+  // Until touchdown.
+  while (mc.mission().state() != mission::State::kLanded && world.now_us() < 200'000'000)
+    world.step(mc);
+  ASSERT_EQ(mc.mission().state(), mission::State::kLanded);
+  const auto& p = world.copter.pos_ned_m;
+  const double miss_m =
+      std::hypot(double{p[0]} - setup.pad_ned_m.x(), double{p[1]} - setup.pad_ned_m.y());
+  std::cout << "touchdown " << miss_m * 100 << " cm from the pad, vision estimate ("
+            << c.value().mission().pad_estimate()->pad_pos_ned_m[0] << ", "
+            << c.value().mission().pad_estimate()->pad_pos_ned_m[1] << ") m\n";
+  EXPECT_LT(miss_m, 0.08) << "touchdown " << p[0] << ", " << p[1];
+  const double yaw_error =
+      std::remainder(double{world.copter.yaw_rad} - setup.pad_yaw_rad, 2 * kPi);
+  EXPECT_LT(std::abs(yaw_error), 6.0 * kPi / 180.0);
+
+  // The pose went to NED with the vehicle's attitude and position.
+  const auto& estimate = mc.mission().pad_estimate();
+  ASSERT_TRUE(estimate.has_value());
+  EXPECT_NEAR(estimate->pad_pos_ned_m[0], setup.pad_ned_m.x(), 0.03);
+  EXPECT_NEAR(estimate->pad_pos_ned_m[1], setup.pad_ned_m.y(), 0.03);
+  EXPECT_NEAR(std::remainder(double{estimate->pad_yaw_rad} - setup.pad_yaw_rad, 2 * kPi), 0.0,
+              0.03);
+
+  // LANDING_TARGET was streamed during the descent, stamped with the
+  // capture time in the FC clock (TIMESYNC over a 20 ms round trip: the
+  // offset is found to within half of it).
+  ASSERT_GT(world.landing_targets.size(), 5U);
+  for (const mav::LandingTarget& lt : world.landing_targets) {
+    EXPECT_EQ(lt.position_valid, 1);
+    EXPECT_GT(lt.z, 0.0F);  // below the vehicle
+  }
+  for (const int64_t age_us : world.landing_target_age_us)
+    EXPECT_LE(std::llabs(age_us), 15'000);  // captured and sent in the same step
+  const MissionCompanionHealth h = mc.health(world.now_us());
+  EXPECT_EQ(h.landing_targets, static_cast<long>(world.landing_targets.size()));
+  EXPECT_EQ(h.clock.source, ClockSource::kTimesync);
+  EXPECT_NEAR(static_cast<double>(h.clock.offset_us), FcWorld::kFcOffsetUs, 15'000.0);
+  EXPECT_EQ(h.poses_without_nav, 0);
+  EXPECT_GT(h.poses, 10);
+
+  // Vision is idle on the pad: frames are counted, not processed.
+  EXPECT_FALSE(mc.wants_frame(world.now_us()));
+  const long processed = h.frames_processed;
+  EXPECT_TRUE(mc.on_frame(world.render(), world.now_us(), world.now_us()).empty());
+  EXPECT_EQ(mc.health(world.now_us()).frames_idle, h.frames_idle + 1);
+  EXPECT_EQ(mc.health(world.now_us()).frames_processed, processed);
+
+  ASSERT_TRUE(world.run(mc, 120.0));
+  EXPECT_EQ(mc.mission().state(), mission::State::kDone);
+  const std::vector<std::string> events = mc.take_events();
+  EXPECT_NE(std::find(events.begin(), events.end(), "uav1 landed L1"), events.end());
+  EXPECT_NE(std::find(events.begin(), events.end(), "uav1 left L1"), events.end());
+  EXPECT_EQ(events.back(), "uav1 done");
+  EXPECT_TRUE(mc.take_events().empty());
+
+  // Every transition reached the FC as STATUSTEXT and the log.
+  EXPECT_NE(std::find_if(world.status_texts.begin(), world.status_texts.end(),
+                         [](const std::string& s) { return s.rfind("LANDED L1", 0) == 0; }),
+            world.status_texts.end());
+  const mission::MissionSummary s = mc.finish(world.now_us());
+  ASSERT_EQ(s.locations.size(), 1U);
+  EXPECT_EQ(s.locations[0].result, "landed");
+  ASSERT_TRUE(s.locations[0].vision_offset_m.has_value());
+  EXPECT_LT(*s.locations[0].vision_offset_m, 0.1);
+  const auto transitions = records(jsonl.str(), "transition");
+  EXPECT_GE(transitions.size(), 10U);
+  EXPECT_EQ(records(jsonl.str(), "summary").size(), 1U);
+}
+
+TEST(MissionCompanion, WaitsForAnotherVehiclesEvent) {
+  const OneLanding setup;
+  MissionCompanionConfig cfg = setup.config();
+  cfg.vehicle.config.locations[0].wait_for = "uav2 landed L2";
+  std::ostringstream jsonl;
+  auto c = MissionCompanion::create(cfg, jsonl, nullptr);
+  ASSERT_TRUE(c.ok()) << c.error();
+  MissionCompanion& mc = c.value();
+  FcWorld world(cfg.calib, cfg.mount, setup.scene());
+  for (int i = 0; i < 500; ++i)  // 10 s
+    world.step(mc);
+  EXPECT_FALSE(world.copter.armed);  // still waiting at home
+  mc.on_event("uav2 landed L2");
+  while (mc.mission().state() != mission::State::kLanded && world.now_us() < 200'000'000)
+    world.step(mc);
+  EXPECT_EQ(mc.mission().state(), mission::State::kLanded);
+}
+
+TEST(MissionCompanion, ResumesAtTheFirstUnfinishedLocation) {
+  const OneLanding setup;
+  MissionCompanionConfig cfg = setup.config();
+  // A first location that was finished before the restart (far away: flying
+  // there would fail the test's time limit).
+  mission::Location done = cfg.vehicle.config.locations[0];
+  done.name = "L0";
+  done.approx_pos_ned_m = {30.0F, 0.0F, 0.0F};
+  cfg.vehicle.config.locations.insert(cfg.vehicle.config.locations.begin(), done);
+  cfg.location_pads.insert(cfg.location_pads.begin(), setup.pad);
+  std::istringstream previous(R"({"type":"event","time_us":5,"event":"left L0"})");
+  const auto first = mission::first_unfinished_location(previous, cfg.vehicle.config);
+  ASSERT_EQ(std::get<int>(first), 1);
+  std::ostringstream jsonl;
+  auto c = MissionCompanion::create(cfg, jsonl, nullptr, std::get<int>(first));
+  ASSERT_TRUE(c.ok()) << c.error();
+  MissionCompanion& mc = c.value();
+  FcWorld world(cfg.calib, cfg.mount, setup.scene());
+  while (mc.mission().state() != mission::State::kLanded && world.now_us() < 100'000'000)
+    world.step(mc);
+  EXPECT_EQ(mc.mission().location_index(), 1);
+  EXPECT_EQ(mc.mission().outcomes()[0].result, mission::LocationOutcome::Result::kSkipped);
+}
+
+TEST(MissionCompanion, RejectsAConfigWithoutOnePadPerLocation) {
+  const OneLanding setup;
+  MissionCompanionConfig cfg = setup.config();
+  cfg.location_pads.clear();
+  std::ostringstream jsonl;
+  const auto c = MissionCompanion::create(cfg, jsonl, nullptr);
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.error(), "mission companion: 0 pads for 1 locations");
+  EXPECT_FALSE(MissionCompanion::create(setup.config(), jsonl, nullptr, 2).ok());
+}
+
+}  // namespace
+}  // namespace perch::companion::testing

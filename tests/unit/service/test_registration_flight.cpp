@@ -1,0 +1,102 @@
+// A vehicle flies over another one landed on pad L1 and registers its
+// sensor from its top tag and the structure pads in the same frames: real
+// renderer, real detector and pose solver, real MAVLink.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+#include <sstream>
+
+#include "fc_world.hpp"
+#include "perch/companion/mission_companion.hpp"
+#include "world_setup.hpp"
+
+namespace perch::companion::testing {
+namespace {
+
+TEST(MissionCompanion, RegistersALandedVehiclesSensor) {
+  const PadLayout l1 = beam_pad(1);
+  const PadLayout l2 = beam_pad(2);
+  const Eigen::Vector3d l1_site(1.5, 0.0, 0.0);
+  const Eigen::Vector3d l2_site(2.0, 0.0, 0.0);
+  // The landed vehicle sits 1.5 cm north, 1 cm west of L1's landing point,
+  // turned by 8 degrees; its 10 cm top tag is 10 cm above the pad.
+  const Eigen::Vector3d sensor_true(1.515, -0.010, 0.0);
+  const double landed_yaw = 8.0 * 3.14159265358979 / 180.0;
+
+  mission::MissionConfig m = ground_mission();
+  m.approach_height_m = 1.0F;
+  mission::Location r1;
+  r1.name = "R1";
+  r1.action = mission::LocationAction::kRegister;
+  r1.tag_ids = {100};
+  r1.approx_pos_ned_m = {1.5F, 0.0F, -0.1F};
+  r1.dwell_s = 3.0F;
+  m.locations.push_back(r1);
+
+  PadLayout top;
+  top.name = "uav1 top tag";
+  top.family = tag_family_info("tag36h11");
+  top.tags.push_back(PadTag{100, 0.10, Eigen::Vector2d::Zero(), 0.0});
+  MissionCompanionConfig cfg = companion_config("uav2", m, {top});
+  cfg.structure = {{"L1", l1, placed(l1_site, 0.0)}, {"L2", l2, placed(l2_site, 0.0)}};
+  cfg.axis = StructureAxis{l1_site, Eigen::Vector3d::UnitX()};
+  cfg.sensor_in_top_tag_m = Eigen::Vector3d(0.0, 0.0, 0.10);
+
+  render::Scene scene;
+  scene.pads.push_back({l1, placed(l1_site, 0.0), 0.02});
+  scene.pads.push_back({l2, placed(l2_site, 0.0), 0.02});
+  render::TagPlacement tag;
+  tag.id = 100;
+  tag.side_m = 0.10;
+  tag.world_from_tag = placed(sensor_true + Eigen::Vector3d(0, 0, -0.10), landed_yaw);
+  scene.tags.push_back(tag);
+
+  std::ostringstream jsonl;
+  auto c = MissionCompanion::create(cfg, jsonl, nullptr);
+  ASSERT_TRUE(c.ok()) << c.error();
+  MissionCompanion& mc = c.value();
+  FcWorld world(cfg.calib, cfg.mount, scene);
+  ASSERT_TRUE(world.run(mc, 150.0));
+  EXPECT_EQ(mc.mission().state(), mission::State::kDone);
+  EXPECT_EQ(mc.mission().outcomes()[0].result, mission::LocationOutcome::Result::kRegistered);
+
+  ASSERT_EQ(mc.registrations().size(), 1U);
+  const SensorRegistration& r = mc.registrations()[0];
+  EXPECT_EQ(r.location, "R1");
+  EXPECT_EQ(r.target, "uav1 top tag");
+  EXPECT_GT(r.frames, 10);
+  EXPECT_GE(r.registration.references_used, 1);
+  std::cout << "registered " << r.frames << " frames, " << r.registration.references_used
+            << " pads, error " << (r.registration.sensor_structure_m - sensor_true).norm() * 1000
+            << " mm, spread " << r.registration.spread_m * 1000 << " mm\n";
+  EXPECT_LT((r.registration.sensor_structure_m - sensor_true).head<2>().norm(), 0.02)
+      << r.registration.sensor_structure_m.transpose();
+  EXPECT_NEAR(r.registration.sensor_structure_m.z(), 0.0, 0.03);
+  EXPECT_LT(r.registration.spread_m, 0.02);
+  EXPECT_EQ(r.pad, "L1");
+  ASSERT_TRUE(r.sensor_pad_m.has_value());
+  EXPECT_LT((r.sensor_pad_m->head<2>() - (sensor_true - l1_site).head<2>()).norm(), 0.02);
+  ASSERT_TRUE(r.along_axis_m.has_value());
+  EXPECT_NEAR(*r.along_axis_m, 0.015, 0.02);
+
+  // In the log as its own record and in the summary of its location.
+  const mission::MissionSummary s = mc.finish(world.now_us());
+  ASSERT_TRUE(s.locations[0].registration.has_value());
+  EXPECT_EQ(s.locations[0].registration->frames, r.frames);
+  std::istringstream in(jsonl.str());
+  std::string line;
+  int registration_lines = 0;
+  while (std::getline(in, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j.at("type") != "registration") continue;
+    ++registration_lines;
+    EXPECT_EQ(j.at("pad"), "L1");
+    EXPECT_NEAR(j.at("sensor_structure_m")[0].get<double>(), sensor_true.x(), 0.02);
+  }
+  EXPECT_EQ(registration_lines, 1);
+}
+
+}  // namespace
+}  // namespace perch::companion::testing
