@@ -1,4 +1,4 @@
-# perch-companion (detect, run) and perch-pad (check, render), with the pad
+# perch-companion (detect, run, mission) and perch-pad (check, render), with the pad
 # tools they share in a small library so that tests can call them.
 find_package(nlohmann_json REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -11,9 +11,10 @@ target_link_libraries(perch_companion_padtools PUBLIC perch::companion_config pe
 perch_target_warnings(perch_companion_padtools)
 
 add_executable(perch-companion src/perch_companion.cpp src/detect_command.cpp
-               src/run_command.cpp)
+               src/run_command.cpp src/mission_command.cpp)
 target_link_libraries(perch-companion PRIVATE perch::companion_vision perch::companion_camera
-                      perch::companion_link nlohmann_json::nlohmann_json)
+                      perch::companion_link perch::companion_service
+                      nlohmann_json::nlohmann_json)
 perch_target_warnings(perch-companion)
 
 add_executable(perch-pad src/perch_pad.cpp)

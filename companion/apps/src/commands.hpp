@@ -1,4 +1,4 @@
-// The two sub-commands of perch-companion and what they share.
+// The sub-commands of perch-companion and what they share.
 #pragma once
 
 #include <optional>
@@ -11,8 +11,9 @@ namespace perch::companion {
 
 int detect_command(int argc, char** argv);
 int run_command(int argc, char** argv);
+int mission_command(int argc, char** argv);
 
-// Options common to both: --calib --pad --mount --scale-calib --decimate
+// Options common to all: --calib --pad --mount --scale-calib --decimate
 // --sigma --threads --no-track.
 struct VisionSetup {
   Calibration calib;

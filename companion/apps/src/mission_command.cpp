@@ -1,0 +1,284 @@
+// perch-companion mission: one vehicle's share of a sensor-deployment
+// mission, live. The adapter around MissionCompanion: a capture thread, the
+// serial port, stdin/stdout for the events of other vehicles, signals and
+// the monotonic clock; everything else happens in the pure core.
+//
+// Channels (README.md):
+//   stdout  "event: <vehicle> <milestone>" for the other vehicles, one a line
+//   stdin   "event: <text>" relayed from other vehicles, "abort",
+//           "measurement done"
+//   stderr  console: transitions, registrations, status every 5 s, summary
+//   --log   the JSON-lines mission log (appended to with --resume)
+#include <poll.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "perch/companion/capture_thread.hpp"
+#include "perch/companion/frame_source.hpp"
+#include "perch/companion/mission_companion.hpp"
+#include "perch/companion/serial_port.hpp"
+
+namespace perch::companion {
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) {
+  g_stop = 1;
+}
+
+void log(const std::string& s) {
+  std::cerr << "perch-companion mission: " << s << std::endl;
+}
+
+// Lines arriving on stdin, without blocking the loop.
+class StdinLines {
+ public:
+  std::vector<std::string> poll_lines() {
+    std::vector<std::string> out;
+    if (closed_) return out;
+    pollfd p{STDIN_FILENO, POLLIN, 0};
+    while (::poll(&p, 1, 0) > 0 && (p.revents & (POLLIN | POLLHUP)) != 0) {
+      char buf[512];
+      const ssize_t n = ::read(STDIN_FILENO, buf, sizeof buf);
+      if (n <= 0) {
+        closed_ = true;
+        break;
+      }
+      partial_.append(buf, static_cast<std::size_t>(n));
+    }
+    for (std::size_t nl; (nl = partial_.find('\n')) != std::string::npos;) {
+      std::string line = partial_.substr(0, nl);
+      partial_.erase(0, nl + 1);
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (!line.empty()) out.push_back(line);
+    }
+    return out;
+  }
+
+ private:
+  std::string partial_;
+  bool closed_ = false;
+};
+
+struct Options {
+  std::string serial;
+  int baud = 921600;
+  std::string camera;
+  std::string fleet;
+  std::string vehicle;
+  std::string log_path;
+  bool resume = false;
+  int64_t camera_offset_us = 0;
+};
+
+Expected<Options> read_options(const cli::Args& a) {
+  Options o;
+  for (const char* k : {"serial", "fleet", "vehicle", "log"}) {
+    if (!a.has(k)) return make_error(std::string("needs --") + k);
+  }
+  if (a.has("camera") == a.has("frames-socket")) {
+    return make_error("needs one of --camera SRC and --frames-socket PATH");
+  }
+  o.serial = a.get("serial");
+  o.camera = a.has("camera") ? a.get("camera") : "unix:" + a.get("frames-socket");
+  o.fleet = a.get("fleet");
+  o.vehicle = a.get("vehicle");
+  o.log_path = a.get("log");
+  o.resume = a.has("resume");
+  auto baud = a.number("baud", 921600);
+  if (!baud) return make_error(baud.error());
+  auto offset = a.number("camera-offset-us", 0);
+  if (!offset) return make_error(offset.error());
+  o.baud = static_cast<int>(*baud);
+  o.camera_offset_us = static_cast<int64_t>(*offset);
+  return o;
+}
+
+// The first location to fly: 0, or after --resume the first one the
+// previous log does not show finished.
+Expected<int> first_location(const Options& o, const mission::MissionConfig& config) {
+  if (!o.resume) return 0;
+  std::ifstream previous(o.log_path);
+  if (!previous) return 0;  // nothing flown yet
+  auto first = mission::first_unfinished_location(previous, config);
+  if (const auto* why = std::get_if<std::string>(&first)) {
+    return make_error("--resume: " + o.log_path + ": " + *why);
+  }
+  return std::get<int>(first);
+}
+
+std::string status_line(const MissionCompanionHealth& h, const CaptureStats& cam) {
+  return std::string("state ") + mission::to_string(h.state) + " | frames " +
+         std::to_string(h.frames_in) + " processed " + std::to_string(h.frames_processed) +
+         " poses " + std::to_string(h.poses) + " no_nav " + std::to_string(h.poses_without_nav) +
+         " | LANDING_TARGET " + std::to_string(h.landing_targets) + " | clock " +
+         to_string(h.clock.source) + " offset " + std::to_string(h.clock.offset_us) + " us | fc " +
+         (h.fc_alive ? "alive" : "silent") + " | dropped frames " + std::to_string(cam.overwritten);
+}
+
+}  // namespace
+
+int mission_command(int argc, char** argv) {
+  auto values = kVisionValues;
+  values.insert(
+      {"serial", "baud", "camera", "frames-socket", "fleet", "vehicle", "log", "camera-offset-us"});
+  values.erase("pad");  // each location names its own pad
+  auto flags = kVisionFlags;
+  flags.insert("resume");
+  auto args = cli::parse(argc, argv, 2, values, flags);
+  if (!args) {
+    log(args.error());
+    return 2;
+  }
+  auto opt = read_options(*args);
+  if (!opt) {
+    log(opt.error());
+    return 2;
+  }
+  auto setup = vision_setup(*args);
+  if (!setup) {
+    log(setup.error());
+    return 2;
+  }
+  auto config = load_mission_companion_config(opt->fleet, opt->vehicle, setup->calib, setup->mount);
+  if (!config) {
+    log(config.error());
+    return 2;
+  }
+  config->pipeline = setup->config;
+  auto first = first_location(*opt, config->vehicle.config);
+  if (!first) {
+    log(first.error());
+    return 2;
+  }
+  auto port = SerialPort::open(opt->serial, opt->baud);
+  if (!port) {
+    log(port.error());
+    return 2;
+  }
+  auto source = open_source(opt->camera);
+  if (!source) {
+    log(source.error());
+    return 2;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  CaptureThread capture(std::move(source.value()), monotonic_us, opt->camera_offset_us);
+  capture.start();
+
+  // The calibration must match the frames: wait for the first one.
+  std::optional<CameraFrame> frame;
+  for (int i = 0; i < 100 && !frame && !g_stop && !capture.stats().ended; ++i)
+    frame = capture.take_newest(100);
+  if (!frame) {
+    const CaptureStats st = capture.stats();
+    log(opt->camera + ": " +
+        (st.last_error.empty() ? std::string("no frame within 10 s") : st.last_error));
+    return 2;
+  }
+  auto fitted =
+      fit_calibration(config->calib, frame->gray.cols, frame->gray.rows,
+                      setup->scale_calibration ? SizePolicy::kScale : SizePolicy::kRefuse);
+  if (!fitted) {
+    log(fitted.error());
+    return 2;
+  }
+  config->calib = *fitted;
+
+  std::ofstream jsonl(opt->log_path, opt->resume ? std::ios::app : std::ios::trunc);
+  if (!jsonl) {
+    log(opt->log_path + ": cannot open the mission log for writing");
+    return 2;
+  }
+  if (*first > 0) {
+    log("resuming at location " + std::to_string(*first + 1) + " of " +
+        std::to_string(config->vehicle.config.locations.size()));
+  }
+  auto created = MissionCompanion::create(std::move(config.value()), jsonl, &std::cerr, *first);
+  if (!created) {
+    log(created.error());
+    return 2;
+  }
+  MissionCompanion& companion = created.value();
+  std::optional<SerialPort> serial(std::move(port.value()));
+  StdinLines stdin_lines;
+  int64_t next_open_us = 0;
+  int64_t next_status_us = monotonic_us() + 5'000'000;
+
+  auto send = [&](const std::vector<uint8_t>& bytes) {
+    if (!serial || bytes.empty()) return;
+    if (auto w = serial->write(bytes); !w) {
+      log(w.error() + "; reopening");
+      serial.reset();
+    }
+  };
+
+  while (!g_stop && !companion.finished()) {
+    int64_t now = monotonic_us();
+    if (!serial && now >= next_open_us) {
+      auto p = SerialPort::open(opt->serial, opt->baud);
+      if (p) {
+        serial.emplace(std::move(p.value()));
+        log("serial " + opt->serial + " reopened");
+      } else {
+        log(p.error() + "; retrying in 1 s");
+        next_open_us = now + 1'000'000;
+      }
+    }
+    if (serial) {
+      auto in = serial->read_some(2);
+      if (in) {
+        companion.on_fc_bytes(in->data(), in->size(), monotonic_us());
+      } else {
+        log(in.error() + "; reopening");
+        serial.reset();
+      }
+    }
+    for (const std::string& line : stdin_lines.poll_lines()) {
+      if (line.rfind("event: ", 0) == 0) {
+        companion.on_event(line.substr(7));
+      } else if (line == "abort") {
+        companion.request_abort();
+      } else if (line == "measurement done") {
+        companion.report_measurement_done();
+      } else {
+        log("stdin: ignored '" + line +
+            "' (expected 'event: <text>', 'abort', 'measurement done')");
+      }
+    }
+    if (!frame) frame = capture.take_newest(companion.wants_frame(monotonic_us()) ? 3 : 0);
+    if (frame) {
+      now = monotonic_us();
+      send(companion.on_frame(frame->gray, frame->capture_time_us, now));
+      frame.reset();
+    } else if (capture.stats().ended) {
+      const CaptureStats st = capture.stats();
+      log(st.last_error.empty() ? "camera stream ended" : st.last_error);
+      break;
+    }
+    now = monotonic_us();
+    send(companion.tick(now));
+    for (const std::string& e : companion.take_events())
+      std::cout << "event: " << e << std::endl;
+    if (now >= next_status_us) {
+      next_status_us = now + 5'000'000;
+      log(status_line(companion.health(now), capture.stats()));
+    }
+  }
+  capture.stop();
+  companion.finish(monotonic_us());
+  for (const std::string& e : companion.take_events())
+    std::cout << "event: " << e << std::endl;
+  if (g_stop) {
+    log("stopped by signal in " + std::string(mission::to_string(companion.mission().state())));
+    return 0;
+  }
+  return companion.mission().state() == mission::State::kDone ? 0 : 1;
+}
+
+}  // namespace perch::companion
