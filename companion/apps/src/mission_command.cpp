@@ -121,6 +121,15 @@ std::string status_line(const MissionCompanionHealth& h, const CaptureStats& cam
          (h.fc_alive ? "alive" : "silent") + " | dropped frames " + std::to_string(cam.overwritten);
 }
 
+// libserial reports some failures (a device that is not a tty) by throwing.
+Expected<SerialPort> open_serial(const std::string& device, int baud) {
+  try {
+    return SerialPort::open(device, baud);
+  } catch (const std::exception& e) {
+    return make_error("serial " + device + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 int mission_command(int argc, char** argv) {
@@ -156,7 +165,11 @@ int mission_command(int argc, char** argv) {
     log(first.error());
     return 2;
   }
-  auto port = SerialPort::open(opt->serial, opt->baud);
+  if (*first > 0) {
+    log("resuming at location " + std::to_string(*first + 1) + " of " +
+        std::to_string(config->vehicle.config.locations.size()));
+  }
+  auto port = open_serial(opt->serial, opt->baud);
   if (!port) {
     log(port.error());
     return 2;
@@ -195,10 +208,6 @@ int mission_command(int argc, char** argv) {
     log(opt->log_path + ": cannot open the mission log for writing");
     return 2;
   }
-  if (*first > 0) {
-    log("resuming at location " + std::to_string(*first + 1) + " of " +
-        std::to_string(config->vehicle.config.locations.size()));
-  }
   auto created = MissionCompanion::create(std::move(config.value()), jsonl, &std::cerr, *first);
   if (!created) {
     log(created.error());
@@ -221,7 +230,7 @@ int mission_command(int argc, char** argv) {
   while (!g_stop && !companion.finished()) {
     int64_t now = monotonic_us();
     if (!serial && now >= next_open_us) {
-      auto p = SerialPort::open(opt->serial, opt->baud);
+      auto p = open_serial(opt->serial, opt->baud);
       if (p) {
         serial.emplace(std::move(p.value()));
         log("serial " + opt->serial + " reopened");

@@ -7,3 +7,11 @@ if(TARGET perch::companion_service AND TARGET perch::render)
   target_include_directories(perch_companion_service_tests PRIVATE
     ${PERCH_SOURCE_DIR}/tests/unit/mission)
 endif()
+
+if(TARGET perch-companion)
+  perch_add_gtest(perch_companion_mission_program_tests
+    SOURCES test_mission_program.cpp
+    LIBS perch::companion_service perch::companion_camera perch::render
+    LABELS unit)
+  add_dependencies(perch_companion_mission_program_tests perch-companion)
+endif()
