@@ -2,7 +2,11 @@ perch_add_gtest(perch_mission_tests
   SOURCES
     test_command_tracker.cpp
     test_path.cpp
-    test_mission.cpp
+    test_mission_sequence.cpp
+    test_mission_commands.cpp
+    test_mission_locations.cpp
+    test_mission_failsafes.cpp
+    test_mission_restart.cpp
     test_two_vehicles.cpp
     test_mission_yaml.cpp
     test_mission_log.cpp
