@@ -8,6 +8,7 @@ add_library(perch_mission
   src/command_tracker.cpp
   src/intents.cpp
   src/mission.cpp
+  src/mission_failsafe.cpp
   src/mission_location.cpp
   src/mission_log.cpp
   src/mission_yaml.cpp

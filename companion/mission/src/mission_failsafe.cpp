@@ -1,0 +1,136 @@
+// The mission's failsafes: the global checks run before every state
+// (battery reserve, heartbeat, foreign mode change, operator abort, lost
+// position) and the states they lead to: LINK_LOST (hold), RETURN_HOME (RTL)
+// and LANDING (LAND). See the table in mission.hpp.
+#include <algorithm>
+#include <cmath>
+
+#include "mission_internal.hpp"
+#include "perch/mission/mission.hpp"
+
+namespace perch::mission {
+
+using detail::fixed;
+using detail::us;
+using detail::uses_setpoint;
+
+// Intents are emplaced here: GCC 12 reports push_back of a variant
+// temporary holding a std::string alternative as maybe-uninitialized.
+
+// ---- failsafes -------------------------------------------------------------
+
+void Mission::global_failsafes() {
+  if (finished() || state_ == State::kIdle) return;
+  const bool airborne = airborne_state();
+  const bool returning = state_ == State::kReturnHome || state_ == State::kLanding;
+
+  if (in_->abort_requested && !returning) {
+    if (airborne) {
+      skip_pending("operator abort");
+      enter(State::kReturnHome, "operator abort");
+    } else if (state_ == State::kLanded) {
+      skip_pending("operator abort");
+      after_takeoff_ = AfterTakeoff::kReturnHome;
+      enter(State::kArming, "operator abort: leaving pad to return home");
+    } else if (state_ != State::kArming || !in_->vehicle.armed) {
+      abort("operator abort");
+    } else {
+      out_->intents.emplace_back(std::in_place_type<ArmDisarmIntent>, ArmDisarmIntent{false});
+      abort("operator abort");
+    }
+    return;
+  }
+
+  if (airborne && !returning && state_ != State::kLinkLost && !link_ok()) {
+    interrupted_ = state_;
+    enter(State::kLinkLost, "heartbeat lost");
+    return;
+  }
+
+  const auto& battery = in_->vehicle.battery_remaining_pct;
+  if (battery && *battery < config_.failsafe.battery_reserve_pct && !battery_rtl_ &&
+      (airborne || state_ == State::kLanded) && !returning) {
+    battery_rtl_ = true;
+    const std::string why =
+        "battery " + fixed(static_cast<double>(*battery), 0) + "% below reserve";
+    skip_pending(why);
+    if (state_ == State::kLanded) {
+      after_takeoff_ = AfterTakeoff::kReturnHome;
+      enter(State::kArming, why);
+    } else {
+      enter(State::kReturnHome, why);
+    }
+    return;
+  }
+
+  if (airborne && state_ != State::kLinkLost && link_ok() && expected_mode_ && !awaited_mode_ &&
+      !mode_is(*expected_mode_)) {
+    abort("mode changed to " + std::to_string(in_->vehicle.custom_mode) +
+          " outside the mission (pilot or FC failsafe)");
+    return;
+  }
+
+  if (uses_setpoint(state_) && !has_position()) {
+    enter(State::kLanding, "no position estimate");
+  }
+}
+
+// ---- failsafe states ---------------------------------------------------------
+
+void Mission::run_link_lost() {
+  if (phase_ == 0) {
+    init_setpoint_if_needed();
+    *setpoint_ned_m_ = position();
+    setpoint_vel_ned_mps_ = {0, 0, 0};
+    setpoint_dirty_ = true;
+    phase_ = 1;
+  }
+  if (link_ok()) {
+    const State resume = interrupted_;
+    enter(resume, "link restored, resuming");
+    // A takeoff already under way is not commanded again.
+    if (resume == State::kTakingOff && !in_->vehicle.on_ground) phase_ = 2;
+    return;
+  }
+  if (elapsed_s() > config_.limits.link_hold_s) {
+    skip_pending("link lost");
+    enter(State::kReturnHome,
+          "link lost for " + fixed(static_cast<double>(config_.limits.link_hold_s), 0) + " s");
+  }
+}
+
+void Mission::run_return_home() {
+  const VehicleStatus& v = in_->vehicle;
+  if (phase_ == 0) {
+    skip_pending("returned home");
+    out_->intents.emplace_back(std::in_place_type<LandingTargetStreamIntent>,
+                               LandingTargetStreamIntent{false, -1});
+    send_tracked(SetModeIntent{CopterMode::kRtl});
+    phase_ = 1;
+  }
+  if (phase_ == 1) {
+    const auto st = track(mode_is(CopterMode::kRtl));
+    if (st == CommandTracker::Status::kFailed)
+      return enter(State::kLanding, tracker_.failure_reason());
+    if (st == CommandTracker::Status::kAccepted) phase_ = 2;
+  }
+  if (phase_ == 2 && v.on_ground && !v.armed) return enter(State::kDone, "home");
+  if (elapsed_s() > config_.limits.return_home_s) enter(State::kLanding, "return home timed out");
+}
+
+void Mission::run_landing() {
+  const VehicleStatus& v = in_->vehicle;
+  if (phase_ == 0) {
+    send_tracked(SetModeIntent{CopterMode::kLand});
+    phase_ = 1;
+  }
+  if (phase_ == 1) {
+    const auto st = track(mode_is(CopterMode::kLand));
+    if (st == CommandTracker::Status::kFailed) return abort(tracker_.failure_reason());
+    if (st == CommandTracker::Status::kAccepted) phase_ = 2;
+  }
+  if (phase_ == 2 && v.on_ground && !v.armed) return enter(State::kDone, "landed away from home");
+  if (elapsed_s() > config_.limits.land_s) abort("emergency landing did not complete");
+}
+
+}  // namespace perch::mission
