@@ -26,6 +26,35 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
   return base_dir + "/" + path;
 }
 
+// The top-level map of a mission or fleet text; false (errors recorded)
+// on a syntax error or when it is not a map.
+bool parse_root(YamlReader& r, const std::string& yaml_text, YAML::Node& root) {
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    r.error_at_line(e.mark.line + 1, "", "YAML syntax: " + e.msg);
+    return false;
+  }
+  if (!root.IsMap()) {
+    r.error(root, "", "expected a map at the top level");
+    return false;
+  }
+  return true;
+}
+
+bool read_file(const std::string& path, std::string& text) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::stringstream s;
+  s << in.rdbuf();
+  text = s.str();
+  return true;
+}
+
+std::vector<ConfigError> unreadable(const std::string& path) {
+  return {ConfigError{path, 0, "", "cannot read the mission file"}};
+}
+
 template <typename E>
 bool choice(YamlReader& r, const YAML::Node& map, const std::string& path, const char* key, E& out,
             std::initializer_list<std::pair<const char*, E>> options) {
@@ -228,7 +257,7 @@ MissionLoad read_mission(YamlReader& r, const YAML::Node& root, const std::strin
           }
         }
       }
-      const float pad_height_m = -l.approx_pos_ned_m[2];
+      const float pad_height_m = 0.0F - l.approx_pos_ned_m[2];  // +0, not -0, for z = 0
       if (pad_height_m + c.approach_height_m >= c.search_height_m) {
         r.error(locs[i]["approx_ned_m"], p + ".approx_ned_m",
                 "pad height " + show(pad_height_m) + " m + approach_height_m " +
@@ -248,16 +277,7 @@ MissionLoad parse_mission(const std::string& yaml_text, const std::string& file,
                           const std::string& base_dir) {
   YamlReader r(file);
   YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    r.error_at_line(e.mark.line + 1, "", "YAML syntax: " + e.msg);
-    return r.errors();
-  }
-  if (!root.IsMap()) {
-    r.error(root, "", "expected a map at the top level");
-    return r.errors();
-  }
+  if (!parse_root(r, yaml_text, root)) return r.errors();
   return read_mission(r, root, base_dir, {});
 }
 
@@ -287,16 +307,7 @@ FleetLoad parse_fleet(const std::string& yaml_text, const std::string& file,
                       const std::string& base_dir) {
   YamlReader r(file);
   YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    r.error_at_line(e.mark.line + 1, "", "YAML syntax: " + e.msg);
-    return r.errors();
-  }
-  if (!root.IsMap()) {
-    r.error(root, "", "expected a map at the top level");
-    return r.errors();
-  }
+  if (!parse_root(r, yaml_text, root)) return r.errors();
   std::vector<VehicleMission> fleet;
   auto add = [&](const YAML::Node& node, const std::string& prefix) {
     YamlReader vr(file);
@@ -351,21 +362,15 @@ FleetLoad parse_fleet(const std::string& yaml_text, const std::string& file,
 }
 
 FleetLoad load_fleet_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    return std::vector<ConfigError>{ConfigError{path, 0, "", "cannot read the mission file"}};
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_fleet(text.str(), path, directory_of(path));
+  std::string text;
+  if (!read_file(path, text)) return unreadable(path);
+  return parse_fleet(text, path, directory_of(path));
 }
 
 MissionLoad load_mission_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    return std::vector<ConfigError>{ConfigError{path, 0, "", "cannot read the mission file"}};
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_mission(text.str(), path, directory_of(path));
+  std::string text;
+  if (!read_file(path, text)) return unreadable(path);
+  return parse_mission(text, path, directory_of(path));
 }
 
 }  // namespace perch::mission

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <type_traits>
 
 namespace perch::mission {
 
@@ -60,25 +61,31 @@ void YamlReader::check_keys(const YAML::Node& map, const std::string& path,
   }
 }
 
-bool YamlReader::number(const YAML::Node& map, const std::string& path, const char* key, float& out,
-                        bool required, const std::function<std::string(float)>& check) {
+template <class T>
+bool YamlReader::scalar(const YAML::Node& map, const std::string& path, const char* key, T& out,
+                        bool required, const std::function<std::string(T)>& check) {
+  static_assert(std::is_same_v<T, float> || std::is_same_v<T, int>);
+  constexpr const char* kWhat = std::is_same_v<T, float> ? "a number" : "an integer";
   const YAML::Node n = map[key];
   const std::string where = join(path, key);
   if (!n) {
     if (required) error(map, where, "required key missing");
     return false;
   }
-  float v = 0.0F;
+  T v{};
   try {
     if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a scalar");
-    v = n.as<float>();
+    v = n.as<T>();
   } catch (const YAML::Exception&) {
-    error(n, where, "expected a number, got '" + n.as<std::string>("(not a scalar)") + "'");
+    error(n, where,
+          std::string("expected ") + kWhat + ", got '" + n.as<std::string>("(not a scalar)") + "'");
     return false;
   }
-  if (!std::isfinite(v)) {
-    error(n, where, "must be finite, got " + show(v));
-    return false;
+  if constexpr (std::is_same_v<T, float>) {
+    if (!std::isfinite(v)) {
+      error(n, where, "must be finite, got " + show(v));
+      return false;
+    }
   }
   if (check) {
     const std::string problem = check(v);
@@ -91,32 +98,10 @@ bool YamlReader::number(const YAML::Node& map, const std::string& path, const ch
   return true;
 }
 
-bool YamlReader::integer(const YAML::Node& map, const std::string& path, const char* key, int& out,
-                         bool required, const std::function<std::string(int)>& check) {
-  const YAML::Node n = map[key];
-  const std::string where = join(path, key);
-  if (!n) {
-    if (required) error(map, where, "required key missing");
-    return false;
-  }
-  int v = 0;
-  try {
-    if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a scalar");
-    v = n.as<int>();
-  } catch (const YAML::Exception&) {
-    error(n, where, "expected an integer, got '" + n.as<std::string>("(not a scalar)") + "'");
-    return false;
-  }
-  if (check) {
-    const std::string problem = check(v);
-    if (!problem.empty()) {
-      error(n, where, problem);
-      return false;
-    }
-  }
-  out = v;
-  return true;
-}
+template bool YamlReader::scalar<float>(const YAML::Node&, const std::string&, const char*, float&,
+                                        bool, const std::function<std::string(float)>&);
+template bool YamlReader::scalar<int>(const YAML::Node&, const std::string&, const char*, int&,
+                                      bool, const std::function<std::string(int)>&);
 
 bool YamlReader::boolean(const YAML::Node& map, const std::string& path, const char* key,
                          bool& out) {

@@ -28,10 +28,18 @@ class YamlReader {
 
   // Read map[key] into out when present; `required` reports its absence.
   // `check` returns an empty string when the value is fine, else the problem.
+  // T is float ("a number", must be finite) or int ("an integer").
+  template <class T>
+  bool scalar(const YAML::Node& map, const std::string& path, const char* key, T& out,
+              bool required, const std::function<std::string(T)>& check = {});
   bool number(const YAML::Node& map, const std::string& path, const char* key, float& out,
-              bool required, const std::function<std::string(float)>& check = {});
+              bool required, const std::function<std::string(float)>& check = {}) {
+    return scalar(map, path, key, out, required, check);
+  }
   bool integer(const YAML::Node& map, const std::string& path, const char* key, int& out,
-               bool required, const std::function<std::string(int)>& check = {});
+               bool required, const std::function<std::string(int)>& check = {}) {
+    return scalar(map, path, key, out, required, check);
+  }
   bool boolean(const YAML::Node& map, const std::string& path, const char* key, bool& out);
   bool text(const YAML::Node& map, const std::string& path, const char* key, std::string& out,
             bool required);
