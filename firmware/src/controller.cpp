@@ -17,7 +17,10 @@ ControllerConfig controller_config(const ParamSet& p) {
 void SetpointController::update(const NavSample& nav, const Estimate& est,
                                 const EstimatorHealth& health, const ControllerConfig& cfg,
                                 Setpoints* out) {
-  const float dt_s = has_previous_time_ ? seconds_between(previous_time_us_, nav.time_us) : 0.0f;
+  // No time step (0) on the first update or when the clock did not advance.
+  const float dt_s = has_previous_time_ && nav.time_us > previous_time_us_
+                         ? seconds_since(previous_time_us_, nav.time_us)
+                         : 0.0f;
   has_previous_time_ = true;
   previous_time_us_ = nav.time_us;
 
@@ -61,7 +64,8 @@ void SetpointController::update(const NavSample& nav, const Estimate& est,
     case TargetState::kTracking:
     case TargetState::kContinuing:
       if (est.valid) {
-        const DescentCommand d = descent_rate(norm(error_ne_m), est.pos_rel_d_m, cfg.descent);
+        const DescentCommand d =
+            descent_rate_sq(dot(error_ne_m, error_ne_m), est.pos_rel_d_m, cfg.descent);
         sp.vel_d_mps = d.vel_d_mps;
         sp.in_cone = d.in_cone;
       }

@@ -16,18 +16,4 @@ DescentConfig descent_config(const ParamSet& p) {
   return c;
 }
 
-DescentCommand descent_rate(float horizontal_offset_m, float height_m, const DescentConfig& cfg) {
-  DescentCommand c;
-  const float h = height_m > 0.0f ? height_m : 0.0f;
-  c.in_cone = horizontal_offset_m <= cfg.cone_min_m + h * cfg.cone_tan;
-  if (!c.in_cone) return c;
-  const float s = cfg.slow_alt_m > 0.0f ? clampf(h / cfg.slow_alt_m, 0.0f, 1.0f) : 1.0f;
-  c.vel_d_mps = cfg.final_mps + (cfg.desc_mps - cfg.final_mps) * s;
-  return c;
-}
-
-float aligned_yaw_rad(float pad_yaw_ned_rad, float offset_rad) {
-  return wrap_pi(pad_yaw_ned_rad + offset_rad);
-}
-
 }  // namespace perch::fw

@@ -51,7 +51,7 @@ EstimatorConfig estimator_config(const ParamSet& p) {
 }
 
 LandingEstimator::LandingEstimator(NavSlot* storage, size_t capacity, const EstimatorConfig& cfg)
-    : cfg_(cfg), history_(storage, capacity) {}
+    : cfg_(cfg), noise_(axis_noise(cfg.accel_psd_m2ps3)), history_(storage, capacity) {}
 
 void LandingEstimator::reset_target() {
   health_.initialised = false;
@@ -74,7 +74,7 @@ bool LandingEstimator::push_nav(const NavSample& nav) {
   Vec2f displacement;
   if (!first) {
     const NavSlot& prev = history_.newest();
-    const float dt = seconds_between(prev.time_us, nav.time_us);
+    const float dt = seconds_since(prev.time_us, nav.time_us);  // > 0, checked above
     displacement = prev.displacement_ne_m + (0.5f * dt) * (prev.vel_ne_mps + vel);
   }
   NavSlot& s = history_.push_slot();
@@ -87,24 +87,30 @@ bool LandingEstimator::push_nav(const NavSample& nav) {
   return true;
 }
 
-void LandingEstimator::propagate(const NavSlot& to, AxisState out[2]) const {
-  const float t = seconds_between(cp_.nav.time_us, to.time_us);
-  const float u0[2] = {cp_.nav.vel_ne_mps.x, cp_.nav.vel_ne_mps.y};
-  const float u1[2] = {to.vel_ne_mps.x, to.vel_ne_mps.y};
-  const float d0[2] = {cp_.nav.displacement_ne_m.x, cp_.nav.displacement_ne_m.y};
-  const float d1[2] = {to.displacement_ne_m.x, to.displacement_ne_m.y};
-  for (int a = 0; a < 2; ++a) {
-    const AxisInput in{t, u0[a], u1[a] - u0[a], d1[a] - d0[a]};
-    out[a] = axis_predict(cp_.axis[a], in, cfg_.accel_psd_m2ps3);
-  }
+void LandingEstimator::configure(const EstimatorConfig& cfg) {
+  cfg_ = cfg;
+  noise_ = axis_noise(cfg.accel_psd_m2ps3);
+}
+
+void LandingEstimator::set_checkpoint(const NavSlot& at, const AxisState x[2]) {
+  cp_.nav = at;
+  cp_.axis[0] = x[0];
+  cp_.axis[1] = x[1];
+  cp_.basis = checkpoint_basis(x, at.vel_ne_mps, at.displacement_ne_m);
+}
+
+// The checkpoint never lies after `to`: observations are fused in capture
+// order and the estimate is at the newest sample.
+void LandingEstimator::propagate(const NavSlot& to, AxisPair* out) const {
+  basis_predict(cp_.basis, seconds_since(cp_.nav.time_us, to.time_us), to.vel_ne_mps,
+                to.displacement_ne_m, noise_, out);
 }
 
 void LandingEstimator::initialise(const NavSlot& at, const Measurement& m) {
-  cp_.nav = at;
-  cp_.axis[0] =
-      axis_init(m.pos_rel_ned_m.x, m.variance_m2, -at.vel_ne_mps.x, cfg_.init_vel_var_m2ps2);
-  cp_.axis[1] =
-      axis_init(m.pos_rel_ned_m.y, m.variance_m2, -at.vel_ne_mps.y, cfg_.init_vel_var_m2ps2);
+  const AxisState x[2] = {
+      axis_init(m.pos_rel_ned_m.x, m.variance_m2, -at.vel_ne_mps.x, cfg_.init_vel_var_m2ps2),
+      axis_init(m.pos_rel_ned_m.y, m.variance_m2, -at.vel_ne_mps.y, cfg_.init_vel_var_m2ps2)};
+  set_checkpoint(at, x);
   cp_.rel_d_m = m.pos_rel_ned_m.z;
   cp_.has_pad_yaw = false;
   health_.initialised = true;
@@ -176,8 +182,9 @@ ObserveResult LandingEstimator::observe(const Observation& obs) {
     initialise(at, m);
     result.outcome = FuseOutcome::kInitialised;
   } else {
-    AxisState prior[2];
-    propagate(at, prior);
+    AxisPair predicted;
+    propagate(at, &predicted);
+    const AxisState prior[2] = {axis_of(predicted, 0), axis_of(predicted, 1)};
     const float z[2] = {m.pos_rel_ned_m.x, m.pos_rel_ned_m.y};
     for (int a = 0; a < 2; ++a)
       result.innovation[a] = axis_innovation(prior[a], z[a], m.variance_m2);
@@ -210,10 +217,9 @@ ObserveResult LandingEstimator::observe(const Observation& obs) {
       initialise(at, m);
       result.outcome = FuseOutcome::kReinitialised;
     } else {
-      cp_.nav = at;
-      for (int a = 0; a < 2; ++a) {
-        cp_.axis[a] = axis_update(prior[a], result.innovation[a], m.variance_m2);
-      }
+      const AxisState posterior[2] = {axis_update(prior[0], result.innovation[0], m.variance_m2),
+                                      axis_update(prior[1], result.innovation[1], m.variance_m2)};
+      set_checkpoint(at, posterior);
       cp_.rel_d_m = m.pos_rel_ned_m.z;
       health_.outlier_run = 0;
       result.outcome = FuseOutcome::kFused;
@@ -234,19 +240,22 @@ void LandingEstimator::estimate(Estimate* e) const {
     return;
   }
   const NavSlot& now = history_.newest();
-  AxisState x[2];
-  propagate(now, x);
-  e->time_us = now.time_us;
-  e->time_since_fusion_s = seconds_between(cp_.nav.time_us, now.time_us);
+  // propagate(), spelled out so that t serves twice.
+  const float t_s = seconds_since(cp_.nav.time_us, now.time_us);
+  AxisPair x;
+  basis_predict(cp_.basis, t_s, now.vel_ne_mps, now.displacement_ne_m, noise_, &x);
   e->valid = now.time_us - cp_.nav.time_us <= cfg_.timeout_us;
-  e->pos_rel_ne_m = {x[0].pos_m, x[1].pos_m};
-  e->vel_rel_ne_mps = {x[0].vel_mps, x[1].vel_mps};
+  e->time_us = now.time_us;
+  e->pos_rel_ne_m = x.pos_m;
+  e->vel_rel_ne_mps = x.vel_mps;
   e->pos_rel_d_m = cp_.rel_d_m - (now.pos_d_m - cp_.nav.pos_d_m);
-  for (int a = 0; a < 2; ++a) {
-    e->var_pos_ne_m2[a] = x[a].p_pp_m2;
-    e->cov_pos_vel_ne_m2ps[a] = x[a].p_pv_m2ps;
-    e->var_vel_ne_m2ps2[a] = x[a].p_vv_m2ps2;
-  }
+  e->var_pos_ne_m2[0] = x.p_pp_m2.x;
+  e->var_pos_ne_m2[1] = x.p_pp_m2.y;
+  e->cov_pos_vel_ne_m2ps[0] = x.p_pv_m2ps.x;
+  e->cov_pos_vel_ne_m2ps[1] = x.p_pv_m2ps.y;
+  e->var_vel_ne_m2ps2[0] = x.p_vv_m2ps2.x;
+  e->var_vel_ne_m2ps2[1] = x.p_vv_m2ps2.y;
+  e->time_since_fusion_s = t_s;
   e->has_pad_yaw = cp_.has_pad_yaw;
   e->pad_yaw_rad = cp_.pad_yaw_rad;
 }

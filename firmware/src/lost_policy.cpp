@@ -56,7 +56,7 @@ void LostPolicy::next_attempt(const LostPolicyInput& in, const LostPolicyConfig&
   enter(TargetState::kRetryClimb);
 }
 
-TargetState LostPolicy::update(const LostPolicyInput& in, const LostPolicyConfig& cfg) {
+TargetState LostPolicy::update_transitions(const LostPolicyInput& in, const LostPolicyConfig& cfg) {
   if (state_ == TargetState::kFailsafeHold || state_ == TargetState::kFailsafeLand) return state_;
   const uint64_t since_fusion_us = in.now_us - in.last_fusion_us;
   const bool fresh = in.has_fusion && since_fusion_us <= cfg.lost_us;

@@ -2,19 +2,6 @@
 
 namespace perch::fw {
 
-NavSlot& NavHistory::push_slot() {
-  if (size_ < capacity_) {
-    size_t k = head_ + size_;
-    if (k >= capacity_) k -= capacity_;
-    ++size_;
-    return slots_[k];
-  }
-  NavSlot& s = slots_[head_];
-  ++head_;
-  if (head_ == capacity_) head_ = 0;
-  return s;
-}
-
 bool NavHistory::sample_at(uint64_t time_us, NavSlot* out) const {
   if (size_ == 0 || time_us < oldest().time_us || time_us > newest().time_us) return false;
   // Binary search for the last sample at or before time_us.

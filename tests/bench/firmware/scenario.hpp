@@ -49,17 +49,23 @@ class Scenario {
     o.has_orientation = true;
     return o;
   }
-  const PrecLandOutput& step(const Observation* o) {
-    now_us_ += 2500;
+  // The host's navigation sample: filled once, only its time moves (what the
+  // benchmark counts is the library's tick, not the host filling a struct).
+  static NavSample hover() {
     NavSample nav;
-    nav.time_us = now_us_;
     nav.pos_ned_m = {0.0f, 0.0f, -5.0f};
     nav.has_gyro = true;
     nav.gyro_body_radps = {0.01f, -0.02f, 0.005f};
-    return pl_.step(nav, o, o != nullptr ? 1 : 0);
+    return nav;
+  }
+  const PrecLandOutput& step(const Observation* o) {
+    now_us_ += 2500;
+    nav_.time_us = now_us_;
+    return pl_.step(nav_, o, o != nullptr ? 1 : 0);
   }
 
   PrecLand<> pl_;
+  NavSample nav_ = hover();
   uint64_t now_us_ = 1000000;
 };
 

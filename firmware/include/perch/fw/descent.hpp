@@ -10,6 +10,7 @@
 #pragma once
 
 #include "perch/fw/params.hpp"
+#include "perch/fw/vec.hpp"
 
 namespace perch::fw {
 
@@ -27,10 +28,29 @@ struct DescentCommand {
   bool in_cone = false;
 };
 
-DescentCommand descent_rate(float horizontal_offset_m, float height_m, const DescentConfig& cfg);
+// The schedule, from the squared horizontal offset (m^2): the cone test is
+// e^2 <= r^2 with r = PLND_CONE_MIN + h tan >= 0, so no square root.
+inline DescentCommand descent_rate_sq(float horizontal_offset_sq_m2, float height_m,
+                                      const DescentConfig& cfg) {
+  DescentCommand c;
+  const float h = height_m > 0.0f ? height_m : 0.0f;
+  const float radius_m = cfg.cone_min_m + h * cfg.cone_tan;
+  c.in_cone = horizontal_offset_sq_m2 <= radius_m * radius_m;
+  if (!c.in_cone) return c;
+  const float s = h < cfg.slow_alt_m ? h / cfg.slow_alt_m : 1.0f;  // slow_alt 0: always 1
+  c.vel_d_mps = cfg.final_mps + (cfg.desc_mps - cfg.final_mps) * s;
+  return c;
+}
+
+inline DescentCommand descent_rate(float horizontal_offset_m, float height_m,
+                                   const DescentConfig& cfg) {
+  return descent_rate_sq(horizontal_offset_m * horizontal_offset_m, height_m, cfg);
+}
 
 // Yaw setpoint aligning the vehicle with the pad: pad x-axis yaw plus
 // PLND_YAW_OFS, wrapped to (-pi, pi].
-float aligned_yaw_rad(float pad_yaw_ned_rad, float offset_rad);
+inline float aligned_yaw_rad(float pad_yaw_ned_rad, float offset_rad) {
+  return wrap_pi(pad_yaw_ned_rad + offset_rad);
+}
 
 }  // namespace perch::fw

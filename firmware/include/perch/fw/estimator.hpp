@@ -120,7 +120,7 @@ class LandingEstimator {
   LandingEstimator(const LandingEstimator&) = delete;
   LandingEstimator& operator=(const LandingEstimator&) = delete;
 
-  void configure(const EstimatorConfig& cfg) { cfg_ = cfg; }
+  void configure(const EstimatorConfig& cfg);
   const EstimatorConfig& config() const { return cfg_; }
   // Forgets the target (the history is kept).
   void reset_target();
@@ -144,6 +144,7 @@ class LandingEstimator {
   struct Checkpoint {
     NavSlot nav;  // navigation state at the checkpoint instant (time included)
     AxisState axis[2];
+    CheckpointBasis basis;  // of nav and axis (checkpoint_basis)
     float rel_d_m = 0.0f;
     bool has_pad_yaw = false;
     float pad_yaw_rad = 0.0f;
@@ -151,10 +152,12 @@ class LandingEstimator {
 
   RejectReason check_time(const Observation& obs, uint64_t* t_capture_us);
   ObserveResult reject(RejectReason r, ObserveResult result);
-  void propagate(const NavSlot& to, AxisState out[2]) const;
+  void set_checkpoint(const NavSlot& at, const AxisState x[2]);
+  void propagate(const NavSlot& to, AxisPair* out) const;
   void initialise(const NavSlot& at, const Measurement& m);
 
   EstimatorConfig cfg_;
+  AxisNoise noise_;  // of cfg_.accel_psd_m2ps3
   NavHistory history_;
   Checkpoint cp_;
   EstimatorHealth health_;

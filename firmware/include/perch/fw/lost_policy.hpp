@@ -55,7 +55,14 @@ struct LostPolicyInput {
 class LostPolicy {
  public:
   void reset() { *this = LostPolicy{}; }
-  TargetState update(const LostPolicyInput& in, const LostPolicyConfig& cfg);
+  TargetState update(const LostPolicyInput& in, const LostPolicyConfig& cfg) {
+    // The common case inline: tracking, and the last fusion is fresh.
+    if (state_ == TargetState::kTracking && in.has_fusion &&
+        in.now_us - in.last_fusion_us <= cfg.lost_us) {
+      return state_;
+    }
+    return update_transitions(in, cfg);
+  }
   TargetState state() const { return state_; }
   uint8_t retries() const { return retries_; }
   // Down position the current climb aims for (RETRY_CLIMB).
@@ -63,6 +70,7 @@ class LostPolicy {
   uint32_t transitions() const { return transitions_; }
 
  private:
+  TargetState update_transitions(const LostPolicyInput& in, const LostPolicyConfig& cfg);
   void enter(TargetState s);
   void next_attempt(const LostPolicyInput& in, const LostPolicyConfig& cfg);
 

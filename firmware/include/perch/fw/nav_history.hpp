@@ -31,7 +31,11 @@ class NavHistory {
   size_t size() const { return size_; }
   size_t capacity() const { return capacity_; }
   bool empty() const { return size_ == 0; }
-  void clear() { size_ = 0; }
+  void clear() {
+    size_ = 0;
+    head_ = 0;
+    tail_ = 0;
+  }
 
   // i = 0 is the oldest sample, size() - 1 the newest.
   const NavSlot& at(size_t i) const {
@@ -39,13 +43,23 @@ class NavHistory {
     if (k >= capacity_) k -= capacity_;
     return slots_[k];
   }
-  const NavSlot& oldest() const { return at(0); }
-  const NavSlot& newest() const { return at(size_ - 1); }
+  const NavSlot& oldest() const { return slots_[head_]; }
+  // Not empty() only.
+  const NavSlot& newest() const { return slots_[tail_ == 0 ? capacity_ - 1 : tail_ - 1]; }
 
   // Appends, overwriting the oldest sample when full.
   void push(const NavSlot& s) { push_slot() = s; }
   // Appends a slot and returns it to be filled (the oldest when full).
-  NavSlot& push_slot();
+  NavSlot& push_slot() {
+    NavSlot& s = slots_[tail_];
+    if (++tail_ == capacity_) tail_ = 0;
+    if (size_ < capacity_) {
+      ++size_;
+    } else {
+      head_ = tail_;
+    }
+    return s;
+  }
 
   // The navigation state at time_us, linearly interpolated between the two
   // samples around it (attitude by normalised lerp). False when time_us is
@@ -55,7 +69,8 @@ class NavHistory {
  private:
   NavSlot* slots_;
   size_t capacity_;
-  size_t head_ = 0;
+  size_t head_ = 0;  // oldest sample
+  size_t tail_ = 0;  // next slot to write
   size_t size_ = 0;
 };
 

@@ -49,6 +49,7 @@ class PrecisionLanding {
 
  private:
   void apply_params();
+  void observe_all(const Observation* obs, size_t n_obs, ObserveResult* results);
 
   ParamSet params_;
   ControllerConfig controller_cfg_;

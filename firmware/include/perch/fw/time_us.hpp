@@ -17,6 +17,14 @@ inline float seconds_between(uint64_t from_us, uint64_t to_us) {
   return static_cast<float>(static_cast<int32_t>(d)) * 1e-6f;
 }
 
+// to_us - from_us in seconds for to_us >= from_us, clamped to 4294 s: the
+// cheap form for durations known not to be negative (one compare, one
+// unsigned 32-bit conversion).
+inline float seconds_since(uint64_t from_us, uint64_t to_us) {
+  const uint64_t d = to_us - from_us;
+  return static_cast<float>(d > UINT32_MAX ? UINT32_MAX : static_cast<uint32_t>(d)) * 1e-6f;
+}
+
 // A non-negative duration in seconds (at most 4294 s) to microseconds.
 inline uint64_t seconds_to_us(float s) {
   if (!(s > 0.0f)) return 0;
