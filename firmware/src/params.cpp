@@ -22,9 +22,12 @@ constexpr ParamInfo kTable[] = {
     {I::kEstTimeoutS, "PLND_EST_TO_S", "s", T::kFloat, 1.5f, 0.1f, 10.0f,
      "The estimate is invalid when nothing was fused for this long; the next observation "
      "re-initialises the filter."},
-    {I::kAccNoise, "PLND_ACC_NSE", "m/s/s/rtHz", T::kFloat, 0.3f, 0.001f, 20.0f,
+    {I::kAccNoise, "PLND_ACC_NSE", "m/s/s/rtHz", T::kFloat, 0.07f, 0.001f, 20.0f,
      "Acceleration noise density of the relative motion (navigation velocity error, target "
-     "motion). Continuous: the tuning does not depend on the loop rate."},
+     "motion). Continuous: the tuning does not depend on the loop rate. The default is a "
+     "GNSS-aided navigation filter's velocity error (0.05 m/s, 1 s correlation: "
+     "sqrt(2*0.05^2/1) = 0.071) plus an MPU6000-class accelerometer (0.004); raise it for a "
+     "moving pad or a poorer velocity."},
     {I::kInitVelSd, "PLND_VEL_SD", "m/s", T::kFloat, 0.5f, 0.01f, 10.0f,
      "Standard deviation of the relative velocity at initialisation (initialised to minus the "
      "vehicle velocity: the pad is assumed still)."},

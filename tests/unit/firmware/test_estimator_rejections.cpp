@@ -141,7 +141,7 @@ struct ReferenceFilter {
   };
   std::vector<S> states;
   std::vector<double> vel_n, vel_e;
-  double q = 0.09;
+  double q = 0.09;  // PLND_ACC_NSE 0.3: the observations below ignore the vehicle's motion
   double dt = 2.5e-3;
   void tick(double vn, double ve) {
     if (states.empty()) {
@@ -204,7 +204,9 @@ struct ReferenceFilter {
 };
 
 TEST(FwEstimatorLateFusion, EqualsTickByTickRepropagation) {
-  Estimator<> est;
+  EstimatorConfig cfg;
+  cfg.accel_psd_m2ps3 = 0.09f;  // as ReferenceFilter::q
+  Estimator<> est(cfg);
   ReferenceFilter ref;
   uint64_t t_us = 0;
   int next_obs = 40;

@@ -72,12 +72,12 @@ ParamSet with_mode(EstimatorMode m) {
   return p;
 }
 
-// The filter is tuned to the scenario (PLND_ACC_NSE equal to the pad's
-// simulated random walk), so both runs use the optimal gain; three seeds of
-// 40 s are pooled. With the default, deliberately conservative PLND_ACC_NSE
-// (0.3 for a 0.02 scenario) the ratio is about 1.15: the latency-compensated
-// estimate is a 20..150 ms prediction, and a filter that trusts its velocity
-// less predicts worse.
+// Default parameters (PLND_LAG_S set to the mean latency for the fixed-lag
+// variant); three seeds of 40 s are pooled. The pad's random walk (0.02) is
+// below the default PLND_ACC_NSE (0.07, a navigation filter's velocity error:
+// the synthetic navigation velocity is exact), so the filter is somewhat
+// conservative; the ratio grows with that mismatch (firmware/README.md,
+// "Why the default PLND_ACC_NSE").
 TEST(FwEstimatorSynthetic, CaptureTimeFusionIsAsGoodAsZeroLatencyAndBeatsTheAlternatives) {
   double se_zero = 0, se_full = 0, se_lag = 0, se_arrival = 0;
   double max_tilt = 0, max_speed = 0;
@@ -90,7 +90,6 @@ TEST(FwEstimatorSynthetic, CaptureTimeFusionIsAsGoodAsZeroLatencyAndBeatsTheAlte
     zero.zero_latency = true;
     auto params = [&](EstimatorMode m) {
       ParamSet p = with_mode(m);
-      EXPECT_EQ(p.set(ParamId::kAccNoise, 0.02f), ParamError::kOk);
       EXPECT_EQ(p.set(ParamId::kLagS, 0.085f), ParamError::kOk);  // the mean latency
       return p;
     };
@@ -128,7 +127,7 @@ TEST(FwEstimatorSynthetic, AverageNisIsCloseToItsDegreesOfFreedom) {
   test::SyntheticConfig sim;
   sim.duration_s = 60.0;
   sim.seed = 5;
-  sim.target_accel_nd = 0.3;  // what PLND_ACC_NSE models
+  sim.target_accel_nd = 0.07;  // what the default PLND_ACC_NSE models
   const RunStats st = run(sim, test::synthetic_params());
   std::printf("[ figures  ] mean NIS joint %.3f (2 dof), per axis %.3f, %d fusions\n",
               st.mean_nis_joint, st.mean_nis_axis, st.fused);

@@ -74,7 +74,7 @@ struct EstimatorConfig {
   uint64_t lag_us = 80000;
   uint64_t max_latency_us = 200000;
   uint64_t timeout_us = 1500000;
-  float accel_psd_m2ps3 = 0.09f;  // PLND_ACC_NSE^2
+  float accel_psd_m2ps3 = 0.0049f;  // PLND_ACC_NSE^2
   float init_vel_var_m2ps2 = 0.25f;
   GateMode gate_mode = GateMode::kJoint;
   float gate_axis = 10.83f;
