@@ -36,10 +36,7 @@ void PrecisionLanding::reset() {
   out_ = PrecLandOutput{};
 }
 
-// Out of line so that the common tick, without observations, does not pay
-// for the loop's registers.
-[[gnu::noinline]] void PrecisionLanding::observe_all(const Observation* obs, size_t n_obs,
-                                                     ObserveResult* results) {
+void PrecisionLanding::observe_all(const Observation* obs, size_t n_obs, ObserveResult* results) {
   for (size_t i = 0; i < n_obs; ++i) {
     const ObserveResult r = estimator_.observe(obs[i]);
     if (results != nullptr) results[i] = r;
@@ -50,18 +47,6 @@ void PrecisionLanding::reset() {
       out_.last_reject = r.reason;
     }
   }
-}
-
-const PrecLandOutput& PrecisionLanding::step(const NavSample& nav, const Observation* obs,
-                                             size_t n_obs, ObserveResult* results) {
-  estimator_.push_nav(nav);
-  out_.n_fused = 0;
-  out_.n_rejected = 0;
-  out_.last_reject = RejectReason::kNone;
-  if (n_obs > 0) observe_all(obs, n_obs, results);
-  estimator_.estimate(&out_.estimate);
-  controller_.update(nav, out_.estimate, estimator_.health(), controller_cfg_, &out_.setpoints);
-  return out_;
 }
 
 }  // namespace perch::fw

@@ -53,16 +53,18 @@ int main(int argc, char** argv) {
   if (worst) {
     fused = perch_bench_ticks(&s, n, true);
   } else {
-    // Blocks of 100 counted ticks, each followed by an uncounted ordinary
-    // observation so the filter stays valid and tracking.
+    // Blocks of 100 counted ticks, each after an uncounted ordinary
+    // observation, so that every counted tick is tracking: without a fusion
+    // the state can only leave tracking, so tracking at the end of a block
+    // means tracking throughout.
     for (int done = 0; done < n; done += 100) {
-      perch_bench_ticks(&s, n - done < 100 ? n - done : 100, false);
       s.refresh();
-    }
-    if (!s.precland().output().estimate.valid ||
-        s.precland().output().setpoints.state != perch::fw::TargetState::kTracking) {
-      std::fprintf(stderr, "the scenario left the tracking state\n");
-      return 1;
+      perch_bench_ticks(&s, n - done < 100 ? n - done : 100, false);
+      if (!s.precland().output().estimate.valid ||
+          s.precland().output().setpoints.state != perch::fw::TargetState::kTracking) {
+        std::fprintf(stderr, "the scenario left the tracking state\n");
+        return 1;
+      }
     }
   }
   std::printf("%s: %d ticks, %d fused\n", argv[1], n, fused);

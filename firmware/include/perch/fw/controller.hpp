@@ -56,12 +56,17 @@ class SetpointController {
   const LostPolicy& lost_policy() const { return lost_; }
 
  private:
+  void steer(const Vec2f& error_ne_m, float dt_s, const Estimate& est, const ControllerConfig& cfg,
+             bool descend, Setpoints* sp);
+
   HorizontalPid pid_;
   LostPolicy lost_;
   bool has_hold_ = false;
   Vec2f hold_ne_m_;
   bool has_previous_time_ = false;
   uint64_t previous_time_us_ = 0;
+  uint64_t step_us_ = 0;  // the last time step, and in seconds
+  float step_s_ = 0.0f;
 };
 
 }  // namespace perch::fw

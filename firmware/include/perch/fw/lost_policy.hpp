@@ -56,12 +56,14 @@ class LostPolicy {
  public:
   void reset() { *this = LostPolicy{}; }
   TargetState update(const LostPolicyInput& in, const LostPolicyConfig& cfg) {
-    // The common case inline: tracking, and the last fusion is fresh.
-    if (state_ == TargetState::kTracking && in.has_fusion &&
-        in.now_us - in.last_fusion_us <= cfg.lost_us) {
-      return state_;
-    }
+    if (still_tracking(in.now_us, in.has_fusion, in.last_fusion_us, cfg)) return state_;
     return update_transitions(in, cfg);
+  }
+  // The common case of update(), for a caller that builds the input only
+  // when needed: tracking, and the last fusion is fresh (no transition).
+  bool still_tracking(uint64_t now_us, bool has_fusion, uint64_t last_fusion_us,
+                      const LostPolicyConfig& cfg) const {
+    return state_ == TargetState::kTracking && has_fusion && now_us - last_fusion_us <= cfg.lost_us;
   }
   TargetState state() const { return state_; }
   uint8_t retries() const { return retries_; }

@@ -24,7 +24,8 @@ struct NavSlot {
 
 class NavHistory {
  public:
-  NavHistory(NavSlot* storage, size_t capacity) : slots_(storage), capacity_(capacity) {}
+  NavHistory(NavSlot* storage, size_t capacity)
+      : slots_(storage), capacity_(capacity), newest_(storage) {}
   NavHistory(const NavHistory&) = delete;
   NavHistory& operator=(const NavHistory&) = delete;
 
@@ -35,6 +36,7 @@ class NavHistory {
     size_ = 0;
     head_ = 0;
     tail_ = 0;
+    newest_ = slots_;
   }
 
   // i = 0 is the oldest sample, size() - 1 the newest.
@@ -45,13 +47,14 @@ class NavHistory {
   }
   const NavSlot& oldest() const { return slots_[head_]; }
   // Not empty() only.
-  const NavSlot& newest() const { return slots_[tail_ == 0 ? capacity_ - 1 : tail_ - 1]; }
+  const NavSlot& newest() const { return *newest_; }
 
   // Appends, overwriting the oldest sample when full.
   void push(const NavSlot& s) { push_slot() = s; }
   // Appends a slot and returns it to be filled (the oldest when full).
   NavSlot& push_slot() {
     NavSlot& s = slots_[tail_];
+    newest_ = &s;
     if (++tail_ == capacity_) tail_ = 0;
     if (size_ < capacity_) {
       ++size_;
@@ -69,6 +72,7 @@ class NavHistory {
  private:
   NavSlot* slots_;
   size_t capacity_;
+  const NavSlot* newest_;
   size_t head_ = 0;  // oldest sample
   size_t tail_ = 0;  // next slot to write
   size_t size_ = 0;

@@ -38,8 +38,19 @@ class PrecisionLanding {
   // One loop tick: the navigation sample, then the observations that arrived
   // since the previous tick (in arrival order). `results`, when given, gets
   // one ObserveResult per observation.
+  // Inline (it is glue): the host's loop calls the three parts directly; the
+  // observation loop is out of line, so a tick without one pays nothing for it.
   const PrecLandOutput& step(const NavSample& nav, const Observation* obs = nullptr,
-                             size_t n_obs = 0, ObserveResult* results = nullptr);
+                             size_t n_obs = 0, ObserveResult* results = nullptr) {
+    estimator_.push_nav(nav);
+    out_.n_fused = 0;
+    out_.n_rejected = 0;
+    out_.last_reject = RejectReason::kNone;
+    if (n_obs > 0) observe_all(obs, n_obs, results);
+    estimator_.estimate(&out_.estimate);
+    controller_.update(nav, out_.estimate, estimator_.health(), controller_cfg_, &out_.setpoints);
+    return out_;
+  }
 
   const PrecLandOutput& output() const { return out_; }
   const EstimatorHealth& health() const { return estimator_.health(); }
