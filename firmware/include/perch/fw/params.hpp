@@ -1,7 +1,8 @@
-// The firmware's parameter table: one entry per tunable, with name, unit,
-// default, range and description. It is the single source for the code, the
-// MAVLink PARAM_* service of a host flight controller and firmware/README.md
-// (written from it by perch-fw-params-md; a test keeps the README in sync).
+// The firmware's parameters. The table is params_table.inc, one line per
+// tunable (id, name, unit, default, range, description), expanded here into
+// ParamId and in params.cpp into the ParamInfo array. It is the single source
+// for the code, the MAVLink PARAM_* service of a host flight controller and
+// firmware/README.md (written by perch-fw-params-md; a test keeps it in sync).
 //
 // Names follow ArduPilot: upper case, at most 16 characters (MAVLink
 // param_id), prefix PLND_. Values are floats on the wire; integer and boolean
@@ -13,51 +14,11 @@
 
 namespace perch::fw {
 
+// One id per entry of params_table.inc, in its order.
 enum class ParamId : uint8_t {
-  // Estimator
-  kEstMode,
-  kLagS,
-  kMaxLatS,
-  kEstTimeoutS,
-  kAccNoise,
-  kInitVelSd,
-  kNoiseFrac,
-  kNoiseMinM,
-  kNoiseRateS,
-  kGateMode,
-  kGateAxis,
-  kGateJoint,
-  kOutlierReset,
-  kCamPosX,
-  kCamPosY,
-  kCamPosZ,
-  // Horizontal controller
-  kPidP,
-  kPidI,
-  kPidD,
-  kPidIMax,
-  kPidIZone,
-  kPidDHz,
-  kVelMax,
-  kAccMax,
-  // Descent schedule
-  kConeDeg,
-  kConeMinM,
-  kDescSpd,
-  kSlowAlt,
-  kFinalSpd,
-  // Yaw alignment
-  kYawAlign,
-  kYawOfsDeg,
-  // Target-lost policy
-  kLostS,
-  kContinueS,
-  kClimbSpd,
-  kClimbM,
-  kRetryWaitS,
-  kRetryMax,
-  kFailsafe,
-  kAltMin,
+#define PERCH_FW_PARAM(id, ...) id,
+#include "perch/fw/params_table.inc"
+#undef PERCH_FW_PARAM
   kCount
 };
 
