@@ -74,7 +74,7 @@ struct EstimatorConfig {
   uint64_t lag_us = 80000;
   uint64_t max_latency_us = 200000;
   uint64_t timeout_us = 1500000;
-  float accel_psd_m2ps3 = 0.09f;  // PLND_ACC_NSE^2
+  float accel_psd_m2ps3 = 0.0049f;  // PLND_ACC_NSE^2
   float init_vel_var_m2ps2 = 0.25f;
   GateMode gate_mode = GateMode::kJoint;
   float gate_axis = 10.83f;
@@ -120,7 +120,7 @@ class LandingEstimator {
   LandingEstimator(const LandingEstimator&) = delete;
   LandingEstimator& operator=(const LandingEstimator&) = delete;
 
-  void configure(const EstimatorConfig& cfg) { cfg_ = cfg; }
+  void configure(const EstimatorConfig& cfg);
   const EstimatorConfig& config() const { return cfg_; }
   // Forgets the target (the history is kept).
   void reset_target();
@@ -144,6 +144,7 @@ class LandingEstimator {
   struct Checkpoint {
     NavSlot nav;  // navigation state at the checkpoint instant (time included)
     AxisState axis[2];
+    CheckpointBasis basis;  // of nav and axis (checkpoint_basis)
     float rel_d_m = 0.0f;
     bool has_pad_yaw = false;
     float pad_yaw_rad = 0.0f;
@@ -151,10 +152,12 @@ class LandingEstimator {
 
   RejectReason check_time(const Observation& obs, uint64_t* t_capture_us);
   ObserveResult reject(RejectReason r, ObserveResult result);
-  void propagate(const NavSlot& to, AxisState out[2]) const;
+  void set_checkpoint(const NavSlot& at, const AxisState x[2]);
+  void propagate(const NavSlot& to, AxisPair* out) const;
   void initialise(const NavSlot& at, const Measurement& m);
 
   EstimatorConfig cfg_;
+  AxisNoise noise_;  // of cfg_.accel_psd_m2ps3
   NavHistory history_;
   Checkpoint cp_;
   EstimatorHealth health_;

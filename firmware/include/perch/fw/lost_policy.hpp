@@ -55,7 +55,16 @@ struct LostPolicyInput {
 class LostPolicy {
  public:
   void reset() { *this = LostPolicy{}; }
-  TargetState update(const LostPolicyInput& in, const LostPolicyConfig& cfg);
+  TargetState update(const LostPolicyInput& in, const LostPolicyConfig& cfg) {
+    if (still_tracking(in.now_us, in.has_fusion, in.last_fusion_us, cfg)) return state_;
+    return update_transitions(in, cfg);
+  }
+  // The common case of update(), for a caller that builds the input only
+  // when needed: tracking, and the last fusion is fresh (no transition).
+  bool still_tracking(uint64_t now_us, bool has_fusion, uint64_t last_fusion_us,
+                      const LostPolicyConfig& cfg) const {
+    return state_ == TargetState::kTracking && has_fusion && now_us - last_fusion_us <= cfg.lost_us;
+  }
   TargetState state() const { return state_; }
   uint8_t retries() const { return retries_; }
   // Down position the current climb aims for (RETRY_CLIMB).
@@ -63,6 +72,7 @@ class LostPolicy {
   uint32_t transitions() const { return transitions_; }
 
  private:
+  TargetState update_transitions(const LostPolicyInput& in, const LostPolicyConfig& cfg);
   void enter(TargetState s);
   void next_attempt(const LostPolicyInput& in, const LostPolicyConfig& cfg);
 
