@@ -210,8 +210,16 @@ int main(int argc, char** argv) {
     if (!positions_path.empty()) return fail("give --positions or --mission-log, not both");
     pm::Result<pm::MissionPositions> m = pm::load_mission_logs(mission_logs);
     if (!m.ok()) return fail(m.error().message);
+    // The pads' landing points: the positions in the records' headers (the nominal pads).
+    pm::PositionMap pads;
+    for (const pm::Record& r : records) {
+      for (const pm::SensorInfo& s : r.sensors)
+        pads.emplace(s.location, s.pos_along_beam_m);
+    }
+    const pm::Result<pm::PositionMap> registered = pm::registered_positions(m.value(), pads);
+    if (!registered.ok()) return fail(registered.error().message);
     const bool landed = mission_positions == "landed";
-    positions = landed ? m.value().landed : m.value().registered;
+    positions = landed ? m.value().landed : registered.value();
     if (positions.empty()) {
       std::string files;
       for (const std::string& f : mission_logs)

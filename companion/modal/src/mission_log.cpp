@@ -30,14 +30,19 @@ Result<double> number(const json& j, const char* key) {
   return j[key].get<double>();
 }
 
-// A registration record (line or summary entry) into out->registered; null position: skipped.
+// A registration record (line or summary entry) into out->registered_offset_m: the sensor in
+// the frame of its pad, x along the beam; no sensor_pad_m (null): skipped.
 Result<bool> add_registration(const json& r, MissionPositions* out) {
-  if (!r.contains("along_axis_m") || r["along_axis_m"].is_null()) return false;
+  if (!r.contains("sensor_pad_m") || r["sensor_pad_m"].is_null()) return false;
   const int id = r.contains("pad") ? location_id(r["pad"]) : 0;
   if (id == 0) return Error{"registration without a \"pad\" (\"L<n>\" or an integer >= 1)"};
-  const Result<double> x = number(r, "along_axis_m");
-  if (!x.ok()) return x.error();
-  out->registered[id] = x.value();
+  const json& p = r["sensor_pad_m"];
+  if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+      !p[2].is_number()) {
+    return Error{"key \"sensor_pad_m\" must be [x, y, z] (m) or null"};
+  }
+  out->registered_offset_m[id] = p[0].get<double>();
+  out->registered.erase(id);
   return true;
 }
 
@@ -74,6 +79,7 @@ Result<bool> add_record(const json& j, MissionPositions* out) {
   const Result<double> x = number(j, landed ? "true_pos_along_beam_m" : "pos_along_beam_m");
   if (!x.ok()) return x.error();
   (landed ? out->landed : out->registered)[id] = x.value();
+  if (!landed) out->registered_offset_m.erase(id);
   return true;
 }
 
@@ -121,12 +127,31 @@ Result<MissionPositions> load_mission_logs(const std::vector<std::string>& paths
     if (!in) return Error{path + ": cannot open"};
     Result<MissionPositions> one = parse_mission_log(in, path);
     if (!one.ok()) return one.error();
-    for (const auto& [id, x] : one.value().registered)
+    for (const auto& [id, x] : one.value().registered) {
       all.registered[id] = x;
+      all.registered_offset_m.erase(id);
+    }
+    for (const auto& [id, x] : one.value().registered_offset_m) {
+      all.registered_offset_m[id] = x;
+      all.registered.erase(id);
+    }
     for (const auto& [id, x] : one.value().landed)
       all.landed[id] = x;
   }
   return all;
+}
+
+Result<PositionMap> registered_positions(const MissionPositions& m, const PositionMap& pad_pos_m) {
+  PositionMap out = m.registered;
+  for (const auto& [id, x] : m.registered_offset_m) {
+    const auto it = pad_pos_m.find(id);
+    if (it == pad_pos_m.end()) {
+      return Error{"registration on pad L" + std::to_string(id) + ": location " +
+                   std::to_string(id) + " has no known pad position"};
+    }
+    out[id] = it->second + x;
+  }
+  return out;
 }
 
 }  // namespace perch::modal

@@ -181,8 +181,13 @@ int main(int argc, char** argv) {
   if (!mission_path.empty()) {
     const auto log = perch::modal::load_mission_logs({mission_path});
     if (!log.ok()) return fail(log.error().message);
+    std::map<int, double> pads;  // location -> the pad's landing point (nominal)
+    for (size_t i = 0; i < c.nominal_pos_m.size(); ++i)
+      pads[static_cast<int>(i + 1)] = c.nominal_pos_m[i];
+    const auto registered = perch::modal::registered_positions(log.value(), pads);
+    if (!registered.ok()) return fail(mission_path + ": " + registered.error().message);
     mission.true_pos_m = log.value().landed;
-    mission.registered_pos_m = log.value().registered;
+    mission.registered_pos_m = registered.value();
     mission_ptr = &mission;
   }
   if (const std::string why = ps::validate(c, mission_ptr); !why.empty()) return fail(why);

@@ -27,15 +27,25 @@ TEST(MissionLog, ReadsHilEventsAndCompanionRegistrationRecords) {
       "\n"
       R"({"type": "event", "time_us": 9, "event": "landed L2"})"
       "\n"
-      R"({"type": "registration", "location": "R1", "pad": "L2", "along_axis_m": 0.93})"
+      R"({"type": "registration", "location": "R1", "pad": "L2", "along_axis_m": 0.47,)"
+      R"( "sensor_pad_m": [0.018, -0.004, -0.05]})"
       "\n"
-      R"({"type": "registration", "location": "R2", "pad": "L3", "along_axis_m": null})"
+      R"({"type": "registration", "location": "R2", "pad": "L3", "sensor_pad_m": null})"
       "\n"
       R"({"event": "landed", "location": 1, "true_pos_along_beam_m": 0.48})"
       "\n");
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r.value().landed, (pm::PositionMap{{1, 0.48}}));  // the last landing counts
-  EXPECT_EQ(r.value().registered, (pm::PositionMap{{1, 0.465}, {2, 0.93}}));
+  EXPECT_EQ(r.value().registered, (pm::PositionMap{{1, 0.465}}));
+  EXPECT_EQ(r.value().registered_offset_m, (pm::PositionMap{{2, 0.018}}));
+  // The pad's landing point plus the offset along the beam (x of the pad frame).
+  const auto reg = pm::registered_positions(r.value(), {{1, 0.456}, {2, 0.9125}, {3, 1.369}});
+  ASSERT_TRUE(reg.ok()) << reg.error().message;
+  EXPECT_EQ(reg.value(), (pm::PositionMap{{1, 0.465}, {2, 0.9125 + 0.018}}));
+  const auto unknown = pm::registered_positions(r.value(), {{1, 0.456}});
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().message,
+            "registration on pad L2: location 2 has no known pad position");
 }
 
 TEST(MissionLog, ReadsAMissionSummaryDocumentAndItsSummaryRecord) {
@@ -44,14 +54,14 @@ TEST(MissionLog, ReadsAMissionSummaryDocumentAndItsSummaryRecord) {
     "locations": [
       {"name": "L1", "result": "landed", "registration": null},
       {"name": "R1", "result": "registered",
-       "registration": {"location": "R1", "pad": "L1", "along_axis_m": 0.452}},
+       "registration": {"location": "R1", "pad": "L1", "sensor_pad_m": [-0.004, 0.0, 0.0]}},
       {"name": "R2", "result": "registered",
-       "registration": {"location": "R2", "pad": "L3", "along_axis_m": 1.371}}
+       "registration": {"location": "R2", "pad": "L3", "sensor_pad_m": [0.002, 0.01, 0.0]}}
     ]
   })";
   auto r = parse(summary);  // pretty-printed: one document
   ASSERT_TRUE(r.ok()) << r.error().message;
-  EXPECT_EQ(r.value().registered, (pm::PositionMap{{1, 0.452}, {3, 1.371}}));
+  EXPECT_EQ(r.value().registered_offset_m, (pm::PositionMap{{1, -0.004}, {3, 0.002}}));
   // The same summary as the last line of a JSON-lines log.
   std::string line = summary;
   for (char& c : line)
@@ -60,7 +70,8 @@ TEST(MissionLog, ReadsAMissionSummaryDocumentAndItsSummaryRecord) {
             "\n" +
             line + "\n");
   ASSERT_TRUE(r.ok()) << r.error().message;
-  EXPECT_EQ(r.value().registered, (pm::PositionMap{{1, 0.452}, {3, 1.371}}));
+  EXPECT_TRUE(r.value().registered.empty());  // the later registration replaced location 1
+  EXPECT_EQ(r.value().registered_offset_m, (pm::PositionMap{{1, -0.004}, {3, 0.002}}));
 }
 
 TEST(MissionLog, ReadsAPositionsFileAsRegistered) {
@@ -82,10 +93,10 @@ TEST(MissionLog, BadRecordsAreNamedByLineAndKey) {
   EXPECT_EQ(r.error().message,
             "m.jsonl:1: \"landed\" without a \"location\" (an integer >= 1, or \"L<n>\" as in the "
             "mission files)");
-  r = parse("{\"type\": \"registration\", \"pad\": \"L2\", \"along_axis_m\": \"0.9\"}\n");
+  r = parse("{\"type\": \"registration\", \"pad\": \"L2\", \"sensor_pad_m\": [0.1, 0]}\n");
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().message, "m.jsonl:1: key \"along_axis_m\" is not a number");
-  r = parse(R"({"locations": [{"name": "R1"}, {"registration": {"along_axis_m": 0.9}}]})");
+  EXPECT_EQ(r.error().message, "m.jsonl:1: key \"sensor_pad_m\" must be [x, y, z] (m) or null");
+  r = parse(R"({"locations": [{"name": "R1"}, {"registration": {"sensor_pad_m": [0, 0, 0]}}]})");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message,
             "m.jsonl: locations[1].registration: registration without a \"pad\" (\"L<n>\" or an "

@@ -90,6 +90,8 @@ TEST_F(Programs, MissionLogGivesTheLandingAndRegisteredPositions) {
                      << R"({"event": "registered", "location": 1, "pos_along_beam_m": 0.465})"
                         "\n"
                      << R"({"event": "landed", "location": "L2", "true_pos_along_beam_m": 0.93})"
+                        "\n"
+                     << R"({"type": "registration", "pad": "L3", "sensor_pad_m": [-0.02, 0, 0]})"
                         "\n";
   const fs::path out = dir_ / "beam";
   const ProgramRun r = run(bin("perch-hil-beam") + " --out " + out.string() +
@@ -100,8 +102,11 @@ TEST_F(Programs, MissionLogGivesTheLandingAndRegisteredPositions) {
   EXPECT_DOUBLE_EQ(truth["locations"][0]["true_pos_m"].get<double>(), 0.47);
   EXPECT_DOUBLE_EQ(truth["locations"][0]["registered_pos_m"].get<double>(), 0.465);
   EXPECT_DOUBLE_EQ(truth["locations"][1]["true_pos_m"].get<double>(), 0.93);
-  // Location 3 is not in the log: nominal (no landing error by default).
+  // Location 3 did not land in the log: nominal (no landing error by default); its
+  // registration is the companion's record, relative to the pad's landing point.
   EXPECT_DOUBLE_EQ(truth["locations"][2]["true_pos_m"].get<double>(), 3.0 * 1.825 / 4.0);
+  EXPECT_NEAR(truth["locations"][2]["registered_pos_m"].get<double>(), 3.0 * 1.825 / 4.0 - 0.02,
+              1e-12);
   const nlohmann::json reg = load_json(out / "registered_positions.json");
   EXPECT_DOUBLE_EQ(reg["positions"][0]["pos_along_beam_m"].get<double>(), 0.465);
   // Landed but not registered in the log: registration simulated around the logged landing
@@ -119,7 +124,7 @@ TEST_F(Programs, PerchModalTakesThePositionsFromTheMissionLog) {
                      << R"({"event": "registered", "location": 1, "pos_along_beam_m": 0.465})"
                         "\n"
                      << R"({"type": "registration", "location": "R1", "pad": "L2", )"
-                        R"("along_axis_m": 0.93})"
+                        R"("sensor_pad_m": [0.0175, 0.002, -0.05], "along_axis_m": 0.47})"
                         "\n"
                      << R"({"event": "landed", "location": "L3", "true_pos_along_beam_m": 1.35})"
                         "\n";
@@ -133,7 +138,7 @@ TEST_F(Programs, PerchModalTakesThePositionsFromTheMissionLog) {
   ASSERT_EQ(table.size(), 3u);
   EXPECT_DOUBLE_EQ(table[0]["pos_along_beam_m"].get<double>(), 0.465);
   EXPECT_EQ(table[0]["position_source"], "mission log (registered)");
-  EXPECT_DOUBLE_EQ(table[1]["pos_along_beam_m"].get<double>(), 0.93);
+  EXPECT_NEAR(table[1]["pos_along_beam_m"].get<double>(), 0.9125 + 0.0175, 1e-12);
   // Location 3 was not registered: the record header's (nominal) position, with a warning.
   EXPECT_EQ(table[2]["position_source"], "record header");
   EXPECT_NE(report["warnings"].dump().find("location 3: not in the mission log (registered)"),

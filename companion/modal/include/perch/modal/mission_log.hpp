@@ -10,9 +10,14 @@
 //      "landed" is the HIL's ground truth of the touchdown, "registered" what registration
 //      measured;
 //    - the companion's registration records (companion/mission MissionLog):
-//        {"type": "registration", "location": "R1", "pad": "L2", "along_axis_m": 0.915, ...}
-//      the registered position of the sensor on pad "pad" ("location" is the register
-//      location the UAV flew to, not the sensor's); along_axis_m null: skipped;
+//        {"type": "registration", "location": "R1", "pad": "L2",
+//         "sensor_pad_m": [0.012, -0.003, -0.05], "along_axis_m": 0.47, ...}
+//      the registered sensor on pad "pad" ("location" is the register location the UAV flew
+//      to, not the sensor's), in that pad's frame: x along the beam, away from support A (the
+//      beam pads' x axis, hil/missions/pads). Its position is the pad's landing point plus x,
+//      resolved by registered_positions() with the pads' positions (the records' headers).
+//      along_axis_m is not used: its origin is the first structure pad of the fleet file,
+//      which the log does not say. sensor_pad_m null: skipped;
 //    - the companion's summary record {"type": "summary", "locations": [...]} (below).
 // 2. One JSON document (pretty-printed or not):
 //    - a mission summary {"locations": [{"name": "R1", "registration": {"pad": "L2",
@@ -33,13 +38,18 @@
 namespace perch::modal {
 
 struct MissionPositions {
-  PositionMap registered;  // what the base station knows: registration
-  PositionMap landed;      // HIL ground truth (for scoring only)
+  PositionMap registered;           // what the base station knows: registration
+  PositionMap registered_offset_m;  // registration relative to the pad's landing point
+  PositionMap landed;               // HIL ground truth (for scoring only)
 };
 
 Result<MissionPositions> parse_mission_log(std::istream& in, const std::string& source);
 
 /// Reads the files in order into one map set; a later file's record wins.
 Result<MissionPositions> load_mission_logs(const std::vector<std::string>& paths);
+
+/// The registered positions: absolute ones as logged, offsets added to pad_pos_m (location ->
+/// the pad's landing point along the beam, m). Fails naming a pad without a known position.
+Result<PositionMap> registered_positions(const MissionPositions& m, const PositionMap& pad_pos_m);
 
 }  // namespace perch::modal
