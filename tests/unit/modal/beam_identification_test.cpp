@@ -71,8 +71,8 @@ TEST(BeamIdentification, FrequenciesShapesAndMacOnThePaperLayout) {
   }
   // Mode 1 stitches through a strong reference (its antinode).
   EXPECT_LT(a.modes[0].comparison.max_abs_error, 0.02);
-  // Mode 2's reference sits near its node (entry ~0.15 here): the scale of setup 2 is only as
-  // good as that small entry. Still within 0.02 for this landing, but see the next test.
+  // Mode 2's reference sits near its node (entry ~0.15 here): the scale of setup 2 combines
+  // that small entry with the modal level (NodeReferenceScaleCombinesWithModalPower).
   EXPECT_LT(a.modes[1].comparison.max_abs_error, 0.02);
 }
 
