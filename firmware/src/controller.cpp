@@ -14,55 +14,48 @@ ControllerConfig controller_config(const ParamSet& p) {
   return c;
 }
 
-// The horizontal command, descent and yaw, common to every steering state.
-// `descend` is false where the state's own vertical rule applies.
-inline void SetpointController::steer(const Vec2f& error_ne_m, float dt_s, const Estimate& est,
-                                      const ControllerConfig& cfg, bool descend, Setpoints* sp) {
-  const HorizontalCommand cmd = pid_.update(error_ne_m, dt_s, cfg.pid);
-  sp->vel_ne_mps = cmd.vel_ne_mps;
-  sp->accel_ne_mps2 = cmd.accel_ne_mps2;
-  if (descend) {
-    const DescentCommand d =
-        descent_rate_sq(dot(error_ne_m, error_ne_m), est.pos_rel_d_m, cfg.descent);
-    sp->vel_d_mps = d.vel_d_mps;
-    sp->in_cone = d.in_cone;
-  }
-  if (cfg.yaw_align && est.has_pad_yaw) {
-    sp->yaw_valid = true;
-    sp->yaw_rad = aligned_yaw_rad(est.pad_yaw_rad, cfg.yaw_offset_rad);
-  }
+void SetpointController::configure(const ControllerConfig& cfg) {
+  cfg_ = cfg;
+  yaw_pad_rad_ = std::numeric_limits<float>::quiet_NaN();  // the offset may have changed
+  step_ = pid_step(cfg_.pid, step_s_);
+  zero_step_ = pid_step(cfg_.pid, 0.0f);
 }
 
-void SetpointController::update(const NavSample& nav, const Estimate& est,
-                                const EstimatorHealth& health, const ControllerConfig& cfg,
-                                Setpoints* out) {
+void SetpointController::reset() {
+  const ControllerConfig cfg = cfg_;
+  *this = SetpointController{cfg};
+}
+
+void SetpointController::update_transitions(const NavSample& nav, const Estimate& est,
+                                            const EstimatorHealth& health, Setpoints* out) {
   // No time step (0) on the first update or when the clock did not advance.
-  // The loop rate is constant: the conversion happens when the step changes.
-  float dt_s = 0.0f;
+  // The loop rate is constant: the constants change when the step does.
+  const PidStep* k = &zero_step_;
   if (has_previous_time_ && nav.time_us > previous_time_us_) {
     const uint64_t dt_us = nav.time_us - previous_time_us_;
     if (dt_us != step_us_) {
       step_us_ = dt_us;
       step_s_ = seconds_since(previous_time_us_, nav.time_us);
+      step_ = pid_step(cfg_.pid, step_s_);
     }
-    dt_s = step_s_;
+    k = &step_;
   }
   has_previous_time_ = true;
   previous_time_us_ = nav.time_us;
   const Vec2f vehicle_ne{nav.pos_ned_m.x, nav.pos_ned_m.y};
   Setpoints& sp = *out;
 
-  // The common tick: tracking on a valid estimate, no transition.
+  // Tracking on a valid estimate, no transition, but a changed time step.
   if (est.valid &&
-      lost_.still_tracking(nav.time_us, health.initialised, health.last_fusion_us, cfg.lost)) {
-    hold_ne_m_ = vehicle_ne + est.pos_rel_ne_m;
-    has_hold_ = true;
+      lost_.still_tracking(nav.time_us, health.initialised, health.last_fusion_us, cfg_.lost)) {
     sp = Setpoints{};
     sp.state = TargetState::kTracking;
     sp.retries = lost_.retries();
     sp.active = true;
+    hold_ne_m_ = vehicle_ne + est.pos_rel_ne_m;
+    has_hold_ = true;
     sp.pos_ne_m = hold_ne_m_;
-    steer(est.pos_rel_ne_m, dt_s, est, cfg, true, &sp);
+    steer(est.pos_rel_ne_m, *k, est, true, &sp);
     return;
   }
 
@@ -74,7 +67,7 @@ void SetpointController::update(const NavSample& nav, const Estimate& est,
   in.height_valid = est.valid;
   in.height_m = est.pos_rel_d_m;
   in.pos_d_m = nav.pos_ned_m.z;
-  const TargetState state = lost_.update(in, cfg.lost);
+  const TargetState state = lost_.update(in, cfg_.lost);
 
   sp = Setpoints{};
   sp.state = state;
@@ -97,16 +90,16 @@ void SetpointController::update(const NavSample& nav, const Estimate& est,
       est.valid && (state == TargetState::kTracking || state == TargetState::kContinuing);
   switch (state) {
     case TargetState::kRetryClimb:
-      sp.vel_d_mps = -cfg.lost.climb_mps;
+      sp.vel_d_mps = -cfg_.lost.climb_mps;
       break;
     case TargetState::kBlindLand:
     case TargetState::kFailsafeLand:
-      sp.vel_d_mps = cfg.descent.final_mps;
+      sp.vel_d_mps = cfg_.descent.final_mps;
       break;
     default:
       break;
   }
-  steer(on_estimate ? est.pos_rel_ne_m : hold_ne_m_ - vehicle_ne, dt_s, est, cfg, on_estimate, &sp);
+  steer(on_estimate ? est.pos_rel_ne_m : hold_ne_m_ - vehicle_ne, *k, est, on_estimate, &sp);
 }
 
 }  // namespace perch::fw

@@ -240,24 +240,34 @@ void LandingEstimator::estimate(Estimate* e) const {
     return;
   }
   const NavSlot& now = history_.newest();
-  // propagate(), spelled out so that t serves twice.
+  // propagate(), mean only, spelled out so that t serves twice.
   const float t_s = seconds_since(cp_.nav.time_us, now.time_us);
-  AxisPair x;
-  basis_predict(cp_.basis, t_s, now.vel_ne_mps, now.displacement_ne_m, noise_, &x);
+  Vec2f pos;  // locals: e may alias the state, so each store would force reloads
+  Vec2f vel;
+  basis_predict_mean(cp_.basis, t_s, now.vel_ne_mps, now.displacement_ne_m, &pos, &vel);
+  e->pos_rel_ne_m = pos;
+  e->vel_rel_ne_mps = vel;
   e->valid = now.time_us - cp_.nav.time_us <= cfg_.timeout_us;
   e->time_us = now.time_us;
-  e->pos_rel_ne_m = x.pos_m;
-  e->vel_rel_ne_mps = x.vel_mps;
   e->pos_rel_d_m = cp_.rel_d_m - (now.pos_d_m - cp_.nav.pos_d_m);
-  e->var_pos_ne_m2[0] = x.p_pp_m2.x;
-  e->var_pos_ne_m2[1] = x.p_pp_m2.y;
-  e->cov_pos_vel_ne_m2ps[0] = x.p_pv_m2ps.x;
-  e->cov_pos_vel_ne_m2ps[1] = x.p_pv_m2ps.y;
-  e->var_vel_ne_m2ps2[0] = x.p_vv_m2ps2.x;
-  e->var_vel_ne_m2ps2[1] = x.p_vv_m2ps2.y;
   e->time_since_fusion_s = t_s;
   e->has_pad_yaw = cp_.has_pad_yaw;
   e->pad_yaw_rad = cp_.pad_yaw_rad;
+}
+
+EstimateCovariance LandingEstimator::covariance() const {
+  EstimateCovariance c;
+  if (!health_.initialised || history_.empty()) return c;
+  AxisPair x;
+  basis_predict_cov(cp_.basis, seconds_since(cp_.nav.time_us, history_.newest().time_us), noise_,
+                    &x);
+  c.var_pos_ne_m2[0] = x.p_pp_m2.x;
+  c.var_pos_ne_m2[1] = x.p_pp_m2.y;
+  c.cov_pos_vel_ne_m2ps[0] = x.p_pv_m2ps.x;
+  c.cov_pos_vel_ne_m2ps[1] = x.p_pv_m2ps.y;
+  c.var_vel_ne_m2ps2[0] = x.p_vv_m2ps2.x;
+  c.var_vel_ne_m2ps2[1] = x.p_vv_m2ps2.y;
+  return c;
 }
 
 }  // namespace perch::fw

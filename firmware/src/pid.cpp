@@ -15,4 +15,8 @@ PidConfig pid_config(const ParamSet& p) {
   return c;
 }
 
+Vec2f scale_to_norm(Vec2f v, float n2, float limit) {
+  return (limit / std::sqrt(n2)) * v;
+}
+
 }  // namespace perch::fw

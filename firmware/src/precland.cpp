@@ -9,7 +9,7 @@ PrecisionLanding::PrecisionLanding(NavSlot* storage, size_t capacity)
 
 void PrecisionLanding::apply_params() {
   estimator_.configure(estimator_config(params_));
-  controller_cfg_ = controller_config(params_);
+  controller_.configure(controller_config(params_));
 }
 
 ParamError PrecisionLanding::set_param(ParamId id, float value) {

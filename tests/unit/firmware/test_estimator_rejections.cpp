@@ -244,8 +244,9 @@ TEST(FwEstimatorLateFusion, EqualsTickByTickRepropagation) {
       ASSERT_NEAR(e.pos_rel_ne_m.x, s.p[0], 2e-4) << "tick " << k;
       ASSERT_NEAR(e.pos_rel_ne_m.y, s.p[1], 2e-4) << "tick " << k;
       ASSERT_NEAR(e.vel_rel_ne_mps.x, s.v[0], 2e-4) << "tick " << k;
-      ASSERT_NEAR(e.var_pos_ne_m2[0], s.pp[0], 1e-5 + 1e-3 * s.pp[0]) << "tick " << k;
-      ASSERT_NEAR(e.var_vel_ne_m2ps2[1], s.vv[1], 1e-5 + 1e-3 * s.vv[1]) << "tick " << k;
+      const EstimateCovariance c = est.covariance();
+      ASSERT_NEAR(c.var_pos_ne_m2[0], s.pp[0], 1e-5 + 1e-3 * s.pp[0]) << "tick " << k;
+      ASSERT_NEAR(c.var_vel_ne_m2ps2[1], s.vv[1], 1e-5 + 1e-3 * s.vv[1]) << "tick " << k;
     }
     t_us += kTickUs;
   }

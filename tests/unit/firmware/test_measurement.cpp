@@ -73,7 +73,7 @@ TEST(FwGate, PerAxisModeRejectsOnOneAxisThatJointModeAccepts) {
     o.capture_us = 200000;
     o.pos_body_m = {0.0f, 0.0f, 5.0f};
     ASSERT_EQ(est.observe(o).outcome, FuseOutcome::kInitialised);
-    const float s = std::sqrt(est.estimate().var_pos_ne_m2[0] + 0.01f);  // prior + r
+    const float s = std::sqrt(est.covariance().var_pos_ne_m2[0] + 0.01f);  // prior + r
     o.capture_us = 200001;  // same instant: no prediction
     o.pos_body_m = {3.5f * s, 0.0f, 5.0f};
     const ObserveResult r = est.observe(o);

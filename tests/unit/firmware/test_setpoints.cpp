@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "perch/fw/controller.hpp"
 #include "perch/fw/descent.hpp"
 #include "perch/fw/pid.hpp"
 
@@ -88,6 +89,64 @@ TEST(FwDescent, YawAlignmentWraps) {
   EXPECT_NEAR(aligned_yaw_rad(3.0f, 0.5f), 3.5f - 2.0f * kPi, 1e-6f);
   EXPECT_NEAR(aligned_yaw_rad(-3.0f, -0.5f), -3.5f + 2.0f * kPi, 1e-6f);
   EXPECT_NEAR(aligned_yaw_rad(0.3f, 0.0f), 0.3f, 1e-6f);
+}
+
+// The controller caches what changes only with the parameters, the time step
+// or a fusion (PID step constants, the wrapped yaw); each change must show in
+// the next tick's setpoints.
+TEST(FwSetpointController, CachedConstantsFollowParameterStepAndPadYawChanges) {
+  SetpointController c;
+  Estimate est;
+  est.valid = true;
+  est.pos_rel_ne_m = {1.0f, 0.0f};  // far: the slew limit governs
+  est.pos_rel_d_m = 5.0f;
+  est.has_pad_yaw = true;
+  est.pad_yaw_rad = 3.0f;
+  EstimatorHealth health;
+  health.initialised = true;
+  NavSample nav;
+  uint64_t t_us = 1000000;
+  Setpoints sp;
+  auto tick = [&](uint64_t dt_us) {
+    t_us += dt_us;
+    nav.time_us = t_us;
+    health.last_fusion_us = t_us;
+    c.update(nav, est, health, &sp);
+  };
+  for (int k = 0; k < 10; ++k)
+    tick(2500);
+  ASSERT_EQ(sp.state, TargetState::kTracking);
+  EXPECT_NEAR(sp.yaw_rad, 3.0f, 1e-6f);
+  // Slew limit 2 m/s^2: the setpoint grows by at most accel_max dt per tick.
+  const Vec2f v0 = sp.vel_ne_mps;
+  tick(2500);
+  EXPECT_NEAR(sp.accel_ne_mps2.x, 2.0f, 1e-3f);
+  EXPECT_NEAR(sp.vel_ne_mps.x - v0.x, 0.005f, 1e-6f);
+  // A new time step: the constants follow (twice the change per tick).
+  const Vec2f v1 = sp.vel_ne_mps;
+  tick(5000);
+  EXPECT_NEAR(sp.vel_ne_mps.x - v1.x, 0.010f, 1e-6f);
+  EXPECT_NEAR(sp.accel_ne_mps2.x, 2.0f, 1e-3f);
+  // New parameters: slew limit and yaw offset apply on the next tick.
+  ControllerConfig cfg = c.config();
+  cfg.pid.accel_max_mps2 = 1.0f;
+  cfg.yaw_offset_rad = 0.5f;
+  c.configure(cfg);
+  const Vec2f v2 = sp.vel_ne_mps;
+  tick(5000);
+  EXPECT_NEAR(sp.vel_ne_mps.x - v2.x, 0.005f, 1e-6f);
+  EXPECT_NEAR(sp.yaw_rad, 3.5f - 2.0f * kPi, 1e-6f);
+  // A new pad yaw (a fusion): the wrapped setpoint follows.
+  est.pad_yaw_rad = -3.0f;
+  tick(5000);
+  EXPECT_NEAR(sp.yaw_rad, -2.5f, 1e-6f);
+  est.has_pad_yaw = false;
+  tick(5000);
+  EXPECT_FALSE(sp.yaw_valid);
+  EXPECT_EQ(sp.yaw_rad, 0.0f);
+  // reset() keeps the configuration.
+  c.reset();
+  EXPECT_EQ(c.config().pid.accel_max_mps2, 1.0f);
 }
 
 }  // namespace

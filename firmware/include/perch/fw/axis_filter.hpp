@@ -134,17 +134,26 @@ inline CheckpointBasis checkpoint_basis(const AxisState x[2], Vec2f u0_mps, Vec2
 }
 
 // The state at t0 + t_s, where the vehicle velocity is u_mps and its
-// displacement d_m.
-inline void basis_predict(const CheckpointBasis& b, float t_s, Vec2f u_mps, Vec2f d_m,
-                          const AxisNoise& n, AxisPair* out) {
-  out->pos_m = b.target_pos_m + t_s * b.target_vel_mps - d_m;
-  out->vel_mps = b.target_vel_mps - u_mps;
+// displacement d_m: the mean (basis_predict_mean, every tick) and the
+// covariance (basis_predict_cov, on demand) separately, basis_predict both.
+inline void basis_predict_mean(const CheckpointBasis& b, float t_s, Vec2f u_mps, Vec2f d_m,
+                               Vec2f* pos_m, Vec2f* vel_mps) {
+  *pos_m = b.target_pos_m + t_s * b.target_vel_mps - d_m;
+  *vel_mps = b.target_vel_mps - u_mps;
+}
+inline void basis_predict_cov(const CheckpointBasis& b, float t_s, const AxisNoise& n,
+                              AxisPair* out) {
   const float tq3 = t_s * n.q_third_m2ps3;
   const float tq2 = t_s * n.q_half_m2ps3;
   const float tq = t_s * n.q_m2ps3;
   out->p_pp_m2 = b.p_pp_m2 + t_s * (b.two_p_pv_m2ps + t_s * (b.p_vv_m2ps2 + Vec2f{tq3, tq3}));
   out->p_pv_m2ps = b.p_pv_m2ps + t_s * (b.p_vv_m2ps2 + Vec2f{tq2, tq2});
   out->p_vv_m2ps2 = b.p_vv_m2ps2 + Vec2f{tq, tq};
+}
+inline void basis_predict(const CheckpointBasis& b, float t_s, Vec2f u_mps, Vec2f d_m,
+                          const AxisNoise& n, AxisPair* out) {
+  basis_predict_mean(b, t_s, u_mps, d_m, &out->pos_m, &out->vel_mps);
+  basis_predict_cov(b, t_s, n, out);
 }
 
 inline AxisState axis_of(const AxisPair& p, int axis) {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 #include "perch/fw/descent.hpp"
 #include "perch/fw/estimator.hpp"
@@ -44,29 +45,105 @@ struct Setpoints {
 
 class SetpointController {
  public:
-  void reset() { *this = SetpointController{}; }
+  explicit SetpointController(const ControllerConfig& cfg = ControllerConfig{}) { configure(cfg); }
+  // New parameters; the per-step constants are derived here, not per tick.
+  void configure(const ControllerConfig& cfg);
+  const ControllerConfig& config() const { return cfg_; }
+  // Forgets the loop state (PID, lost policy, hold point); keeps the config.
+  void reset();
+
+  // One tick. Inline: the common tick (tracking, constant loop rate) is the
+  // few lines below plus track(); everything else is out of line.
   void update(const NavSample& nav, const Estimate& est, const EstimatorHealth& health,
-              const ControllerConfig& cfg, Setpoints* out);
-  Setpoints update(const NavSample& nav, const Estimate& est, const EstimatorHealth& health,
-                   const ControllerConfig& cfg) {
+              Setpoints* out) {
+    // step_us_ is 0 until a first step is seen (has_previous_time_ then holds).
+    if (nav.time_us > previous_time_us_ && nav.time_us - previous_time_us_ == step_us_ &&
+        est.valid &&
+        lost_.still_tracking(nav.time_us, health.initialised, health.last_fusion_us, cfg_.lost)) {
+      previous_time_us_ = nav.time_us;
+      track(nav, est, out);
+      return;
+    }
+    update_transitions(nav, est, health, out);
+  }
+  Setpoints update(const NavSample& nav, const Estimate& est, const EstimatorHealth& health) {
     Setpoints sp;
-    update(nav, est, health, cfg, &sp);
+    update(nav, est, health, &sp);
     return sp;
   }
   const LostPolicy& lost_policy() const { return lost_; }
 
  private:
-  void steer(const Vec2f& error_ne_m, float dt_s, const Estimate& est, const ControllerConfig& cfg,
-             bool descend, Setpoints* sp);
+  void update_transitions(const NavSample& nav, const Estimate& est, const EstimatorHealth& health,
+                          Setpoints* out);
+  void track(const NavSample& nav, const Estimate& est, Setpoints* sp);
+  template <bool kStep>
+  void steer(const Vec2f& error_ne_m, const PidStep& k, const Estimate& est, bool descend,
+             Setpoints* sp);
+  void steer(const Vec2f& error_ne_m, const PidStep& k, const Estimate& est, bool descend,
+             Setpoints* sp) {
+    if (k.step) {
+      steer<true>(error_ne_m, k, est, descend, sp);
+    } else {
+      steer<false>(error_ne_m, k, est, descend, sp);
+    }
+  }
+  float aligned_yaw(float pad_yaw_rad);
 
+  ControllerConfig cfg_;
+  PidStep step_;       // of cfg_.pid and step_s_
+  PidStep zero_step_;  // of cfg_.pid and no time step (first tick, clock not advancing)
   HorizontalPid pid_;
   LostPolicy lost_;
   bool has_hold_ = false;
   Vec2f hold_ne_m_;
   bool has_previous_time_ = false;
   uint64_t previous_time_us_ = 0;
-  uint64_t step_us_ = 0;  // the last time step, and in seconds
+  uint64_t step_us_ = 0;  // the last time step (> 0 once set), and in seconds
   float step_s_ = 0.0f;
+  // aligned_yaw_rad(yaw_pad_rad_, cfg_.yaw_offset_rad): the pad's yaw changes
+  // only at fusions, so the wrap runs then, not per tick.
+  // NaN: equal to no pad yaw, so the first one computes.
+  float yaw_pad_rad_ = std::numeric_limits<float>::quiet_NaN();
+  float yaw_setpoint_rad_ = 0.0f;
 };
+
+inline float SetpointController::aligned_yaw(float pad_yaw_rad) {
+  if (pad_yaw_rad != yaw_pad_rad_) {
+    yaw_pad_rad_ = pad_yaw_rad;
+    yaw_setpoint_rad_ = aligned_yaw_rad(pad_yaw_rad, cfg_.yaw_offset_rad);
+  }
+  return yaw_setpoint_rad_;
+}
+
+// The horizontal command, descent and yaw, common to every steering state.
+// `descend` is false where the state's own vertical rule applies.
+template <bool kStep>
+inline void SetpointController::steer(const Vec2f& error_ne_m, const PidStep& k,
+                                      const Estimate& est, bool descend, Setpoints* sp) {
+  pid_.step<kStep>(error_ne_m, k, &sp->vel_ne_mps, &sp->accel_ne_mps2);
+  if (descend) {
+    descent_rate_sq(dot(error_ne_m, error_ne_m), est.pos_rel_d_m, cfg_.descent, &sp->vel_d_mps,
+                    &sp->in_cone);
+  }
+  if (cfg_.yaw_align && est.has_pad_yaw) {
+    sp->yaw_valid = true;
+    sp->yaw_rad = aligned_yaw(est.pad_yaw_rad);
+  } else {
+    sp->yaw_valid = false;
+    sp->yaw_rad = 0.0f;
+  }
+}
+
+// Tracking on a valid estimate, no transition: steer on the estimated offset.
+inline void SetpointController::track(const NavSample& nav, const Estimate& est, Setpoints* sp) {
+  hold_ne_m_ = Vec2f{nav.pos_ned_m.x, nav.pos_ned_m.y} + est.pos_rel_ne_m;
+  has_hold_ = true;
+  sp->state = TargetState::kTracking;
+  sp->retries = lost_.retries();
+  sp->active = true;
+  sp->pos_ne_m = hold_ne_m_;
+  steer<true>(est.pos_rel_ne_m, step_, est, true, sp);
+}
 
 }  // namespace perch::fw

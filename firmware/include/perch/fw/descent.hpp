@@ -29,16 +29,25 @@ struct DescentCommand {
 };
 
 // The schedule, from the squared horizontal offset (m^2): the cone test is
-// e^2 <= r^2 with r = PLND_CONE_MIN + h tan >= 0, so no square root.
+// e^2 <= r^2 with r = PLND_CONE_MIN + h tan >= 0, so no square root. Writes
+// the caller's storage (vel_d_mps 0 outside the cone).
+inline void descent_rate_sq(float horizontal_offset_sq_m2, float height_m, const DescentConfig& cfg,
+                            float* vel_d_mps, bool* in_cone) {
+  const float h = height_m > 0.0f ? height_m : 0.0f;
+  const float radius_m = cfg.cone_min_m + h * cfg.cone_tan;
+  const bool inside = horizontal_offset_sq_m2 <= radius_m * radius_m;
+  *in_cone = inside;
+  if (!inside) {
+    *vel_d_mps = 0.0f;
+    return;
+  }
+  const float s = h < cfg.slow_alt_m ? h / cfg.slow_alt_m : 1.0f;  // slow_alt 0: always 1
+  *vel_d_mps = cfg.final_mps + (cfg.desc_mps - cfg.final_mps) * s;
+}
 inline DescentCommand descent_rate_sq(float horizontal_offset_sq_m2, float height_m,
                                       const DescentConfig& cfg) {
   DescentCommand c;
-  const float h = height_m > 0.0f ? height_m : 0.0f;
-  const float radius_m = cfg.cone_min_m + h * cfg.cone_tan;
-  c.in_cone = horizontal_offset_sq_m2 <= radius_m * radius_m;
-  if (!c.in_cone) return c;
-  const float s = h < cfg.slow_alt_m ? h / cfg.slow_alt_m : 1.0f;  // slow_alt 0: always 1
-  c.vel_d_mps = cfg.final_mps + (cfg.desc_mps - cfg.final_mps) * s;
+  descent_rate_sq(horizontal_offset_sq_m2, height_m, cfg, &c.vel_d_mps, &c.in_cone);
   return c;
 }
 

@@ -100,18 +100,26 @@ struct EstimatorHealth {
   float last_nis_joint = 0.0f;
 };
 
+// What a tick produces: the mean, the vertical offset and the pad's yaw. The
+// covariance is telemetry (read at logging rate), derived on demand by
+// LandingEstimator::covariance().
 struct Estimate {
   bool valid = false;    // initialised and fused within PLND_EST_TO_S
   uint64_t time_us = 0;  // instant of the estimate (newest nav sample)
   Vec2f pos_rel_ne_m;    // landing point minus vehicle, north/east
   Vec2f vel_rel_ne_mps;
   float pos_rel_d_m = 0.0f;  // down component: height of the vehicle above the pad
-  float var_pos_ne_m2[2] = {};
-  float cov_pos_vel_ne_m2ps[2] = {};
-  float var_vel_ne_m2ps2[2] = {};
   float time_since_fusion_s = 0.0f;
   bool has_pad_yaw = false;
   float pad_yaw_rad = 0.0f;  // NED yaw of the pad's x axis
+};
+
+// The covariance of Estimate's north/east state at the same instant (zero
+// while not initialised).
+struct EstimateCovariance {
+  float var_pos_ne_m2[2] = {};
+  float cov_pos_vel_ne_m2ps[2] = {};
+  float var_vel_ne_m2ps2[2] = {};
 };
 
 class LandingEstimator {
@@ -137,6 +145,9 @@ class LandingEstimator {
     estimate(&e);
     return e;
   }
+  // The covariance at the newest navigation sample, derived from the
+  // checkpoint when called (the tick does not compute it).
+  EstimateCovariance covariance() const;
   const EstimatorHealth& health() const { return health_; }
   const NavHistory& history() const { return history_; }
 

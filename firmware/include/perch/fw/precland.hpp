@@ -48,13 +48,16 @@ class PrecisionLanding {
     out_.last_reject = RejectReason::kNone;
     if (n_obs > 0) observe_all(obs, n_obs, results);
     estimator_.estimate(&out_.estimate);
-    controller_.update(nav, out_.estimate, estimator_.health(), controller_cfg_, &out_.setpoints);
+    controller_.update(nav, out_.estimate, estimator_.health(), &out_.setpoints);
     return out_;
   }
 
   const PrecLandOutput& output() const { return out_; }
   const EstimatorHealth& health() const { return estimator_.health(); }
   const LandingEstimator& estimator() const { return estimator_; }
+  // Telemetry, derived when called (not per tick): same values as a per-tick
+  // computation would give.
+  EstimateCovariance covariance() const { return estimator_.covariance(); }
   // Forgets the target and the lost-policy state (e.g. a new landing).
   void reset();
 
@@ -63,7 +66,6 @@ class PrecisionLanding {
   void observe_all(const Observation* obs, size_t n_obs, ObserveResult* results);
 
   ParamSet params_;
-  ControllerConfig controller_cfg_;
   LandingEstimator estimator_;
   SetpointController controller_;
   PrecLandOutput out_;
