@@ -19,7 +19,7 @@ add_library(perch_hil_realtime STATIC
 add_library(perch::hil_realtime ALIAS perch_hil_realtime)
 target_include_directories(perch_hil_realtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(perch_hil_realtime
-  PUBLIC perch::hil_lockstep perch::fc_precland perch::render perch::companion_camera
+  PUBLIC perch::hil_landing perch::fc_precland perch::render perch::companion_camera
          Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 perch_target_warnings(perch_hil_realtime)

@@ -25,6 +25,8 @@
 #include "perch/hil/campaign.hpp"
 #include "perch/hil/landing_run.hpp"
 #include "perch/hil/scenario.hpp"
+#include "perch/hil/scenario_params.hpp"
+#include "perch/hil/scenario_setup.hpp"
 #ifdef PERCH_HIL_VISION
 #include "perch/hil/vision_camera.hpp"
 #endif
@@ -114,6 +116,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   Scenario s = *load.scenario;
+  if (const auto errors = check_scenario_params(s); !errors.empty()) {
+    for (const ScenarioError& e : errors)
+      std::fprintf(stderr, "%s\n", e.to_string().c_str());
+    return 2;
+  }
   if (runs > 0) s.runs = static_cast<uint32_t>(runs);
   if (seed >= 0) s.seed = static_cast<uint64_t>(seed);
   if (!estimator.empty()) s.estimator = *estimator_from_string(estimator);

@@ -15,6 +15,8 @@
 
 #include "perch/hil/landing_run.hpp"
 #include "perch/hil/scenario.hpp"
+#include "perch/hil/scenario_params.hpp"
+#include "perch/hil/scenario_setup.hpp"
 #ifdef PERCH_HIL_VISION
 #include "perch/hil/vision_camera.hpp"
 #endif
@@ -75,6 +77,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   Scenario s = *load.scenario;
+  if (const auto errors = check_scenario_params(s); !errors.empty()) {
+    for (const ScenarioError& e : errors)
+      std::fprintf(stderr, "%s\n", e.to_string().c_str());
+    return 2;
+  }
   if (!estimator.empty()) s.estimator = *estimator_from_string(estimator);
 
   std::ofstream csv;

@@ -303,27 +303,39 @@ void FlightController::run_flight(double dt) {
   // collective spools down.
   const bool landing_now =
       status_.mode == Mode::land || (status_.mode == Mode::rtl && rtl_ == RtlSub::land);
-  const bool sinking_blocked =
-      landing_now && vzff > 0.05 &&
-      (std::abs(v.z()) < 0.05 ||
-       (std::abs(v.z()) < 0.15 && status_.throttle < 0.75 * pos_.thr_hover()));
+  // "Does not sink": slower than 40 % of the commanded descent. A foot that
+  // touches first makes the frame rock (vertical speed of either sign) but
+  // never lets it sink at the commanded rate again, so the timer keeps
+  // running through the bounce. Once suspected, the touchdown holds until the
+  // landing asks to climb or ends: re-arming the full thrust on a bounce
+  // would lift the vehicle and walk it downwind.
+  // Only after it has been sinking at the commanded rate (entering LAND or
+  // the cone from a hover is not a touchdown).
+  if (!landing_now || vzff <= 0.05)
+    sinking_seen_ = false;
+  else if (v.z() > 0.7 * vzff)
+    sinking_seen_ = true;
+  const bool sinking_blocked = sinking_seen_ && v.z() < 0.4 * vzff;
   touchdown_timer_s_ = sinking_blocked ? touchdown_timer_s_ + dt : 0.0;
-  const bool soft = touchdown_timer_s_ >= 0.1 || (landing_now && land_.maybe_landed());
+  if (!landing_now || vzff < 0) touchdown_latched_ = false;
+  if (landing_now && (touchdown_timer_s_ >= 0.1 || land_.maybe_landed())) touchdown_latched_ = true;
+  const bool soft = touchdown_latched_;
 
   double thrust;
   Eigen::Quaterniond q_tgt;
   if (soft) {
-    // Hold zero velocity (levelling would let the wind slide the vehicle while
-    // the thrust still unloads the feet; the setpoint source is ignored).
-    const Eigen::Vector2d a =
-        pos_.update_xy(std::nullopt, Eigen::Vector2d::Zero(), p.head<2>(), v.head<2>(), dt);
-    q_tgt = attitude_for_accel(a, yaw_target_, p_.position.lean_max_rad);
-    // Spool the collective down over 0.3 s so the
-    // weight loads the feet (friction then holds the vehicle in wind).
+    // Feet on the ground (ArduCopter's land_complete_maybe: soften the
+    // position controller, relax the attitude): level the vehicle and unload
+    // the rotors quickly. Leaning to hold zero velocity with a foot on the
+    // ground pivots the frame about that foot and walks it downwind; level
+    // and with the weight on its feet, friction (μ·m·g ≈ 16 N on the X8)
+    // holds it against the wind's drag (≈ 1–5 N).
+    pos_.reset_xy();
+    q_tgt = attitude_for_accel(Eigen::Vector2d::Zero(), yaw_target_, p_.position.lean_max_rad);
     const double z_out =
         pos_.update_z(std::nullopt, vzff, p.z(), v.z(), in_.accel_ned_mps2.z(), dt,
                       mixer_.limits().throttle_lower, mixer_.limits().throttle_upper);
-    thrust = std::min(z_out, status_.throttle - pos_.thr_hover() * dt / 0.3);
+    thrust = std::min(z_out, status_.throttle - pos_.thr_hover() * dt / p_.touchdown_spool_s);
     thrust = std::max(thrust, -0.05);
   } else if (manual) {
     yaw_target_ = wrap_pi(yaw_target_ + pilot_.yaw * p_.pilot_yaw_rate_max_rps * dt);
@@ -346,7 +358,20 @@ void FlightController::run_flight(double dt) {
 
   const Eigen::Vector3d rate_tgt =
       att_.rate_target(in_.q_ned_body, q_tgt, Eigen::Vector3d::Zero(), dt);
-  const RateDemand d = att_.rate_control(rate_tgt, in_.gyro_body_rps, mixer_.limits(), dt);
+  RateDemand d = att_.rate_control(rate_tgt, in_.gyro_body_rps, mixer_.limits(), dt);
+  if (soft) {
+    // On the feet the frame cannot follow the attitude target, so the rate
+    // integrators would wind up and the mixer would raise the collective to
+    // make room for them (rotors lifting one side, the frame pivoting
+    // downwind). As ArduCopter does after land_complete_maybe, clear the
+    // integrators and let the throttle have priority: attitude authority
+    // shrinks with the collective as it spools down.
+    att_.reset();
+    const double authority = constrain(thrust / std::max(pos_.thr_hover(), 0.05), 0.0, 1.0);
+    d.roll *= authority;
+    d.pitch *= authority;
+    d.yaw *= authority;
+  }
   out_ = mixer_.mix(d.roll, d.pitch, d.yaw, boosted);
 
   status_.throttle = thrust;
@@ -378,6 +403,10 @@ ParamSource FlightController::param_source() {
       {"WPNAV_SPEED_DN", 10, 500, "cm/s", "Descent speed limit"},
       {"ANGLE_MAX", 1000, 8000, "cdeg", "Maximum lean angle"},
       {"MOT_THST_HOVER", 0.125, 0.6875, "", "Hover thrust fraction (learnt)"},
+      {"PSC_POSXY_P", 0, 5, "1/s", "Horizontal position error to velocity gain"},
+      {"PSC_VELXY_P", 0, 10, "1/s", "Horizontal velocity error to acceleration gain"},
+      {"PSC_VELXY_I", 0, 10, "1/s/s", "Horizontal velocity integral gain"},
+      {"PSC_VELXY_D", 0, 2, "", "Horizontal velocity derivative gain"},
   };
   s.get = [this](size_t i) -> double {
     switch (i) {
@@ -401,6 +430,14 @@ ParamSource FlightController::param_source() {
         return pos_.params().lean_max_rad * 18000 / M_PI;
       case 9:
         return pos_.thr_hover();
+      case 10:
+        return pos_.params().posxy_p;
+      case 11:
+        return pos_.params().velxy.kp;
+      case 12:
+        return pos_.params().velxy.ki;
+      case 13:
+        return pos_.params().velxy.kd;
       default:
         return 0;
     }
@@ -437,6 +474,18 @@ ParamSource FlightController::param_source() {
       case 9:
         pos_.set_thr_hover(v);
         break;
+      case 10:
+        pos_.params().posxy_p = p_.position.posxy_p = v;
+        break;
+      case 11:
+      case 12:
+      case 13: {
+        PidGains g = pos_.params().velxy;
+        (i == 11 ? g.kp : i == 12 ? g.ki : g.kd) = v;
+        p_.position.velxy = g;
+        pos_.set_velxy_gains(g);
+        break;
+      }
       default:
         break;
     }

@@ -24,7 +24,6 @@ Eigen::Vector2d PositionControl::update_xy(const std::optional<Eigen::Vector2d>&
   Eigen::Vector2d a(vel_n_.update(v_tgt.x(), vel.x(), dt_s, lim * sign(v_tgt.x() - vel.x())),
                     vel_e_.update(v_tgt.y(), vel.y(), dt_s, lim * sign(v_tgt.y() - vel.y())));
   a += accel_ff;
-  a += accel_ff;
   const double a_max = 9.80665 * std::tan(p_.lean_max_rad);
   xy_limited_ = a.norm() > a_max;
   if (xy_limited_) a *= a_max / a.norm();
@@ -48,6 +47,12 @@ void PositionControl::learn_hover(double throttle, double vel_down_mps, double d
   if (!p_.hover_learn || std::abs(vel_down_mps) > 0.25) return;
   thr_hover_ += (throttle - thr_hover_) * dt_s / (p_.hover_learn_tau_s + dt_s);
   thr_hover_ = constrain(thr_hover_, 0.125, 0.6875);  // ArduCopter's learning limits
+}
+
+void PositionControl::set_velxy_gains(const PidGains& g) {
+  p_.velxy = g;
+  vel_n_.gains() = g;
+  vel_e_.gains() = g;
 }
 
 void PositionControl::reset_xy() {

@@ -13,6 +13,16 @@ FcParams params_x8() {
   p.attitude.ang_pit_p = 4.5;
   p.attitude.ang_yaw_p = 4.5;
   p.position.thr_hover = 0.35;
+  // Position loops stiffer than ArduCopter's defaults (PSC_POSXY_P 1,
+  // PSC_VELXY_P 2, _I 1): the X8's wind disturbance (rotor drag ≈ 0.8 N per
+  // m/s of gust) is what limits precision, and its angle loop (ATC_ANG_P 4.5
+  // on τ ≈ 50 ms motors) leaves room for a velocity loop of ≈ 3 rad/s with
+  // the integrator corner a decade lower. Step responses: perch-hil-step-responses.
+  // In paper-x8 (100 runs) the horizontal error at 1 m height falls from
+  // p95 9.4 cm to 5.5 cm.
+  p.position.posxy_p = 1.5;
+  p.position.velxy.kp = 3.0;
+  p.position.velxy.ki = 1.5;
   return p;
 }
 

@@ -16,6 +16,7 @@
 #include "perch/hil/closed_loop.hpp"
 #include "perch/hil/frame_streamer.hpp"
 #include "perch/hil/pty.hpp"
+#include "perch/hil/scenario_params.hpp"
 #include "perch/hil/scenario_setup.hpp"
 #include "perch/render/renderer.hpp"
 
@@ -94,7 +95,8 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
   params.add(fc.param_source());
   fc::PrecLandHost precland(cfg.airframe.camera_pos_body_m);
   params.add(precland.param_source());
-  params.set("PLND_EST_MODE", static_cast<double>(s.estimator));
+  if (const auto errors = apply_scenario_params(s, params); !errors.empty())
+    return make_error(errors.front().to_string());
   for (const auto& [name, value] : opt.params) {
     const fc::ParamSetResult pr = params.set(name, value);
     if (pr != fc::ParamSetResult::ok)

@@ -104,6 +104,26 @@ class Section {
     }
     out = v;
   }
+  /// A mapping of NAME: number, in file order.
+  void number_map(const std::string& k, std::vector<ParamOverride>& out) {
+    const YAML::Node n = get(k);
+    if (!n) return;
+    if (!n.IsMap()) {
+      error(n, key(k), "expected a mapping of NAME: value");
+      return;
+    }
+    for (const auto& kv : n) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string nk = k + "." + name;
+      double v;
+      if (name.empty() || name.size() > 16) {
+        error(kv.first, key(nk), "a parameter name has 1 to 16 characters");
+        continue;
+      }
+      if (!scalar_number(kv.second, nk, v)) continue;
+      out.push_back({name, v, kv.first.Mark().line + 1});
+    }
+  }
   void error(const YAML::Node& n, const std::string& k, const std::string& problem) {
     errs_.push_back({file_, n.Mark().line >= 0 ? n.Mark().line + 1 : 0, k, problem});
   }
@@ -238,6 +258,7 @@ void read(Section& root, Scenario& s) {
     l.number("byte_corrupt_rate", s.link.byte_corrupt_rate, 0, 1);
     l.number("byte_drop_rate", s.link.byte_drop_rate, 0, 1);
   }
+  root.number_map("params", s.params);
   // The start must be above the pad surface (NED: smaller down).
   const double surface = s.pad.pos_ned_m[2];
   if (s.start.pos_ned_m[2] > surface - 0.5) {
@@ -265,6 +286,7 @@ ScenarioLoad load_scenario_string(const std::string& yaml, const std::string& or
     return out;
   }
   Scenario s;
+  s.source = origin;
   {
     Section root(origin, out.errors, doc, "");
     read(root, s);

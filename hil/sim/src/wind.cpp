@@ -12,13 +12,17 @@ struct Scales {
   double l_u_m, l_w_m, sigma_u, sigma_w;
 };
 
-Scales scales(const WindConfig& c, double agl_m) {
-  const double h_ft = std::clamp(agl_m / kFt, 10.0, 1000.0);
+double clamp_ft(double agl_m) {
+  return std::clamp(agl_m / kFt, 10.0, 1000.0);
+}
+
+Scales scales(double sigma_u, double agl_m) {
+  const double h_ft = clamp_ft(agl_m);
   const double k = 0.177 + 0.000823 * h_ft;
   Scales s;
   s.l_w_m = h_ft * kFt;
-  s.l_u_m = h_ft / std::pow(k, 1.2) * kFt;
-  s.sigma_u = std::max(0.0, c.gust_mps - c.mean_mps) / 2.0;
+  s.l_u_m = dryden_length_u_m(agl_m);
+  s.sigma_u = sigma_u;
   s.sigma_w = s.sigma_u * std::pow(k, 0.4);
   return s;
 }
@@ -30,15 +34,37 @@ double ou(double y, double a, double sigma_stationary, double z) {
 
 }  // namespace
 
-Wind::Wind(const WindConfig& cfg, Rng rng) : cfg_(cfg), rng_(rng) {}
+double dryden_length_u_m(double agl_m) {
+  const double h_ft = clamp_ft(agl_m);
+  return h_ft / std::pow(0.177 + 0.000823 * h_ft, 1.2) * kFt;
+}
+
+GustConversion gust_to_sigma(const WindConfig& cfg) {
+  GustConversion g;
+  const double excess = std::max(0.0, cfg.gust_mps - cfg.mean_mps);
+  const double t_u = dryden_length_u_m(cfg.ref_height_m) / std::max(1.0, cfg.mean_mps);
+  const double tau = cfg.gust_duration_s;
+  const double x = tau / t_u;
+  // Per unit σ_u² (both ratios are independent of σ_u).
+  g.averaging_ratio = tau > 0 ? 2 / (x * x) * (x - 1 + std::exp(-x)) : 1.0;
+  const double var_rate = tau > 0 ? 2 * (1 - std::exp(-x)) / (tau * tau) : 2 / (t_u * t_u);
+  g.upcrossing_hz = std::sqrt(var_rate / g.averaging_ratio) / (2 * M_PI);
+  const double a = std::sqrt(2 * std::log(std::max(g.upcrossing_hz * cfg.record_s, 1.0 + 1e-9)));
+  g.peak_factor = a + 0.5772 / a;
+  g.sigma_u_mps = excess / (g.peak_factor * std::sqrt(g.averaging_ratio));
+  return g;
+}
+
+Wind::Wind(const WindConfig& cfg, Rng rng)
+    : cfg_(cfg), rng_(rng), sigma_u_(gust_to_sigma(cfg).sigma_u_mps) {}
 
 Eigen::Vector3d Wind::sigma_mps(double agl_m) const {
-  const Scales s = scales(cfg_, agl_m);
+  const Scales s = scales(sigma_u_, agl_m);
   return {s.sigma_u, s.sigma_u, s.sigma_w};
 }
 
 Eigen::Vector3d Wind::step(double dt_s, double agl_m) {
-  const Scales sc = scales(cfg_, agl_m);
+  const Scales sc = scales(sigma_u_, agl_m);
   const double v_adv = std::max(1.0, cfg_.mean_mps);
   if (!started_) {
     // Start from the stationary distribution so that a run has no warm-up.

@@ -10,9 +10,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "perch/fc/precland_host.hpp"
 #include "perch/hil/campaign.hpp"
 #include "perch/hil/landing_run.hpp"
 #include "perch/hil/scenario.hpp"
+#include "perch/hil/scenario_params.hpp"
 
 namespace perch::hil {
 namespace {
@@ -40,7 +42,7 @@ TEST(Lockstep, PaperX8RunsLandPreciselyAndReplayBitForBit) {
   for (const RunResult& r : runs) {
     EXPECT_TRUE(r.landed) << r.run;
     EXPECT_TRUE(r.precision) << r.run;
-    EXPECT_LT(r.landing_error_m, 0.25) << r.run;
+    EXPECT_LT(r.landing_error_m, 0.10) << r.run;  // paper-x8 max over 100 runs: 9.7 cm
     EXPECT_LT(std::abs(r.yaw_error_deg), 6.0) << r.run;
     EXPECT_LT(r.est_rmse_m, 0.05) << r.run;
     EXPECT_GT(r.fused, 100u) << r.run;
@@ -50,6 +52,34 @@ TEST(Lockstep, PaperX8RunsLandPreciselyAndReplayBitForBit) {
   EXPECT_EQ(again.landing_error_m, runs[2].landing_error_m);
   EXPECT_EQ(again.ticks, runs[2].ticks);
   EXPECT_EQ(again.fused, runs[2].fused);
+}
+
+TEST(ScenarioParams, AreSetBeforeTheRunAndBadOnesNameFileLineAndKey) {
+  const ScenarioLoad l = load_scenario_string(
+      "vehicle: x8\nparams:\n  PLND_FINAL_SPD: 0.4\n  PLND_NOPE: 1\n  PSC_VELXY_P: 99\n",
+      "test.yaml");
+  ASSERT_TRUE(l.ok());
+  ASSERT_EQ(l.scenario->params.size(), 3u);
+  const std::vector<ScenarioError> errs = check_scenario_params(*l.scenario);
+  ASSERT_EQ(errs.size(), 2u);
+  EXPECT_EQ(errs[0].file, "test.yaml");
+  EXPECT_EQ(errs[0].line, 4);
+  EXPECT_EQ(errs[0].key, "params.PLND_NOPE");
+  EXPECT_NE(errs[0].problem.find("unknown parameter"), std::string::npos);
+  EXPECT_EQ(errs[1].line, 5);
+  EXPECT_NE(errs[1].problem.find("out of range"), std::string::npos) << errs[1].problem;
+  // The shipped paper-x8 sets its descent schedule through params, and the
+  // store then serves the value a ground station would read back.
+  const Scenario s = scenario("paper-x8");
+  EXPECT_TRUE(check_scenario_params(s).empty());
+  fc::FlightController fc(fc::FcParams{});
+  fc::PrecLandHost host(Eigen::Vector3d::Zero());
+  fc::ParamStore store;
+  store.add(fc.param_source());
+  store.add(host.param_source());
+  EXPECT_TRUE(apply_scenario_params(s, store).empty());
+  EXPECT_NEAR(store.get(*store.find("PLND_FINAL_SPD")), 0.3, 1e-6);
+  EXPECT_NEAR(store.get(*store.find("PLND_SLOW_ALT")), 1.0, 1e-6);
 }
 
 TEST(Lockstep, LightQuadLandsOnTheBeam) {

@@ -1,6 +1,8 @@
 #include "perch/sim/wind.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -37,12 +39,57 @@ TEST(Wind, DrydenIntensitiesMatchTheGustSetting) {
     sw2 += v.z() * v.z();
   }
   const Eigen::Vector3d sigma = w.sigma_mps(h);
-  EXPECT_NEAR(sigma.x(), 0.65, 1e-12);
+  EXPECT_NEAR(sigma.x(), gust_to_sigma(c).sigma_u_mps, 1e-12);
   EXPECT_LT(sigma.z(), sigma.x());  // vertical is weaker near the ground
   EXPECT_NEAR(su / n, 0.0, 0.1);
   EXPECT_NEAR(std::sqrt(su2 / n), sigma.x(), 0.1 * sigma.x());
   EXPECT_NEAR(std::sqrt(sv2 / n), sigma.y(), 0.1 * sigma.y());
   EXPECT_NEAR(std::sqrt(sw2 / n), sigma.z(), 0.1 * sigma.z());
+}
+
+TEST(Wind, PaperGustGivesTheDerivedIntensity) {
+  WindConfig c;
+  c.mean_mps = 5.4;
+  c.gust_mps = 6.7;
+  const GustConversion g = gust_to_sigma(c);
+  // T_u = L_u(20 ft)/U = 43.8 m / 5.4 m/s = 8.1 s; τ/T_u = 0.37.
+  EXPECT_NEAR(g.averaging_ratio, 0.887, 0.002);
+  EXPECT_NEAR(g.upcrossing_hz, 0.0443, 0.0005);
+  EXPECT_NEAR(g.peak_factor, 2.79, 0.01);
+  EXPECT_NEAR(g.sigma_u_mps, 0.495, 0.002);
+  c.gust_mps = c.mean_mps;
+  EXPECT_EQ(gust_to_sigma(c).sigma_u_mps, 0.0);
+}
+
+// The conversion is checked against the simulated wind itself: the highest
+// 3-s running mean of each 10-min record, averaged over many records, is the
+// reported gust.
+TEST(Wind, SimulatedRecordsPeakAtTheReportedGust) {
+  WindConfig c;
+  c.mean_mps = 5.4;
+  c.gust_mps = 6.7;
+  c.direction_deg = 0;  // along-wind speed is −north
+  Wind w(c, Rng(11));
+  const double dt = 0.1;
+  const int per_record = static_cast<int>(c.record_s / dt);
+  const int window = static_cast<int>(c.gust_duration_s / dt);
+  const int records = 60;
+  double sum_peaks = 0;
+  std::vector<double> u(static_cast<size_t>(per_record));
+  for (int r = 0; r < records; ++r) {
+    for (double& x : u)
+      x = -w.step(dt, c.ref_height_m).x();
+    double run = 0, peak = -1e9;
+    for (int i = 0; i < per_record; ++i) {
+      run += u[static_cast<size_t>(i)];
+      if (i >= window) run -= u[static_cast<size_t>(i - window)];
+      if (i >= window - 1) peak = std::max(peak, run / window);
+    }
+    sum_peaks += peak;
+  }
+  // Expected largest value: gust within 0.1 m/s (sampling error of 60
+  // records ≈ 0.03 m/s; the peak-factor formula is asymptotic in νT ≈ 27).
+  EXPECT_NEAR(sum_peaks / records, c.gust_mps, 0.1);
 }
 
 TEST(Wind, AlongWindCorrelationTimeIsLOverV) {

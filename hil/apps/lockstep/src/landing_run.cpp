@@ -6,6 +6,7 @@
 #include "perch/fc/mavlink_endpoint.hpp"
 #include "perch/fc/precland_host.hpp"
 #include "perch/hil/closed_loop.hpp"
+#include "perch/hil/scenario_params.hpp"
 #include "perch/hil/scenario_setup.hpp"
 #include "perch/hil/synthetic_camera.hpp"
 #include "perch/mavlink/messages.hpp"
@@ -50,7 +51,8 @@ const char* landing_csv_header() {
   return "time_s,phase,mode,armed,truth_n_m,truth_e_m,truth_d_m,truth_yaw_deg,nav_n_m,nav_e_m,"
          "nav_d_m,pad_rel_truth_n_m,pad_rel_truth_e_m,est_valid,est_rel_n_m,est_rel_e_m,"
          "target_state,sp_vel_n_mps,sp_vel_e_mps,sp_vel_d_mps,obs_arrived,obs_fused,"
-         "last_reject,wind_n_mps,wind_e_mps";
+         "last_reject,wind_n_mps,wind_e_mps,throttle,touchdown_suspected,feet_in_contact,"
+         "truth_vel_n_mps,truth_vel_e_mps";
 }
 
 RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
@@ -66,7 +68,7 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
   params.add(fc.param_source());
   fc::PrecLandHost precland(cfg.airframe.camera_pos_body_m);
   params.add(precland.param_source());
-  params.set("PLND_EST_MODE", static_cast<double>(s.estimator));
+  apply_scenario_params(s, params);  // checked when the scenario was loaded
   fc::EndpointConfig ecfg;
   ecfg.mav_type = cfg.airframe.rotors.size() == 8 ? 14 : 2;
   ecfg.battery_cells = cfg.airframe.battery.cells;
@@ -172,7 +174,10 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
                << fw::to_string(pl.setpoints.state) << ',' << pl.setpoints.vel_ne_mps.x << ','
                << pl.setpoints.vel_ne_mps.y << ',' << pl.setpoints.vel_d_mps << ',' << arrived_total
                << ',' << r.fused << ',' << fw::to_string(pl.last_reject) << ','
-               << sim.truth().wind_ned_mps.x() << ',' << sim.truth().wind_ned_mps.y() << '\n';
+               << sim.truth().wind_ned_mps.x() << ',' << sim.truth().wind_ned_mps.y() << ','
+               << fc.status().throttle << ',' << fc.status().touchdown_suspected << ','
+               << sim.truth().feet_in_contact << ',' << tb.vel_ned_mps.x() << ','
+               << tb.vel_ned_mps.y() << '\n';
     }
 
     if (opt.status && r.ticks % static_cast<uint64_t>(opt.status_every) == 0) {

@@ -64,6 +64,9 @@ struct FcParams {
   double rtl_loit_time_s = 5.0;   // RTL_LOIT_TIME 5000
   double disarm_delay_s = 10.0;   // DISARM_DELAY
   double guided_timeout_s = 3.0;  // GUID_TIMEOUT
+  /// Touchdown suspected: time to unload the collective from hover to idle
+  /// while levelling (ArduCopter spools down within a few tenths).
+  double touchdown_spool_s = 0.15;
   double pilot_angle_max_rad = 0.5236;
   double pilot_yaw_rate_max_rps = 3.14;
 };
@@ -177,6 +180,8 @@ class FlightController {
   bool flying_ = false;  // spooled and controlling (not idling on the ground)
   double landed_idle_s_ = 0;
   double touchdown_timer_s_ = 0;
+  bool touchdown_latched_ = false;
+  bool sinking_seen_ = false;
   // Targets of the running mode.
   GuidedSub guided_ = GuidedSub::idle;
   RtlSub rtl_ = RtlSub::climb;

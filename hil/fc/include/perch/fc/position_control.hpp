@@ -66,6 +66,8 @@ class PositionControl {
   bool xy_accel_limited() const { return xy_limited_; }
   const PositionParams& params() const { return p_; }
   PositionParams& params() { return p_; }
+  /// Velocity-loop gains (PSC_VELXY_*) for both axes, integrators kept.
+  void set_velxy_gains(const PidGains& g);
 
  private:
   PositionParams p_;

@@ -27,7 +27,18 @@ struct Structure {
   double yaw_deg = 0.0;       // long axis from north
 };
 
+/// One `params:` entry: a flight-controller or PLND_* parameter set before
+/// the run, as a ground station would. The loader checks the form; the names
+/// and ranges are checked against the controller's table by
+/// check_scenario_params() (hil/apps/lockstep).
+struct ParamOverride {
+  std::string name;
+  double value = 0.0;
+  int line = 0;  // 1-based line in `Scenario::source`
+};
+
 struct Scenario {
+  std::string source;  // the file (or origin) it was loaded from
   std::string name;
   std::string description;
   VehicleKind vehicle = VehicleKind::x8;
@@ -79,6 +90,8 @@ struct Scenario {
     double byte_corrupt_rate = 0.0;
     double byte_drop_rate = 0.0;
   } link;
+
+  std::vector<ParamOverride> params;  // in file order
 };
 
 struct ScenarioError {

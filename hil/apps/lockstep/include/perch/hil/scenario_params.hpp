@@ -1,0 +1,20 @@
+#pragma once
+// A scenario's `params:` block: flight-controller (ArduCopter names) and
+// firmware-library (PLND_*) parameters set before a run, the way a ground
+// station sets them over PARAM_SET. Part of perch::hil_landing because the
+// check needs the library's parameter table.
+#include <vector>
+
+#include "perch/fc/params.hpp"
+#include "perch/hil/scenario.hpp"
+
+namespace perch::hil {
+
+/// Sets the scenario's `params:` (after PLND_EST_MODE from `estimator`) in a
+/// store that holds the controller's and the library's tables. Returns one
+/// error per entry that is unknown or out of range, naming file, line and key.
+std::vector<ScenarioError> apply_scenario_params(const Scenario& s, fc::ParamStore& store);
+/// The same check against a throw-away controller, for the command-line
+/// tools to call right after loading (nothing is flown).
+std::vector<ScenarioError> check_scenario_params(const Scenario& s);
+}  // namespace perch::hil
