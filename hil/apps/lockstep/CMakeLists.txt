@@ -11,7 +11,7 @@ perch_target_warnings(perch_hil_lockstep)
 if(TARGET perch::firmware)  # hil/fc builds perch::fc_precland then
   find_package(nlohmann_json 3 REQUIRED)
   add_library(perch_hil_landing STATIC src/landing_run.cpp src/campaign.cpp
-              src/scenario_params.cpp)
+              src/scenario_params.cpp src/landing_sequence.cpp)
   add_library(perch::hil_landing ALIAS perch_hil_landing)
   target_link_libraries(perch_hil_landing PUBLIC perch::hil_lockstep perch::fc_precland
                         PRIVATE nlohmann_json::nlohmann_json)

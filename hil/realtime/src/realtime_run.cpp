@@ -15,6 +15,7 @@
 #include "perch/hil/child_process.hpp"
 #include "perch/hil/closed_loop.hpp"
 #include "perch/hil/frame_streamer.hpp"
+#include "perch/hil/landing_sequence.hpp"
 #include "perch/hil/pty.hpp"
 #include "perch/hil/scenario_params.hpp"
 #include "perch/hil/scenario_setup.hpp"
@@ -167,12 +168,15 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
   std::vector<uint8_t> rx, tx;
   uint8_t buf[4096];
 
-  enum class Phase { wait_companion, takeoff, hold, land, done };
-  static const char* const kPhase[] = {"wait", "takeoff", "hold", "land", "done"};
-  Phase phase = Phase::wait_companion;
+  LandingSequenceConfig lcfg;
+  lcfg.takeoff_alt_m = surface_under_start - start.z();
+  lcfg.start_yaw_rad = s.start.yaw_deg * M_PI / 180;
+  lcfg.hold_s = opt.hold_s;
+  lcfg.pad_ned_m = pad;
+  LandingSequence seq(lcfg);
+  using Phase = LandingSequence::Phase;
   bool silent_companion = false;
-  double phase_t0 = 0, land_t0 = 0, est_sq = 0;
-  uint64_t est_n = 0, frame_index = 0;
+  uint64_t frame_index = 0;
   const uint64_t frame_period_us = static_cast<uint64_t>(1e6 / s.camera.rate_hz);
   uint64_t next_frame_us = frame_period_us, blackout_end_us = 0;
   const uint64_t end_us = static_cast<uint64_t>(s.timeout_s * 1e6);
@@ -214,59 +218,25 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
     const Eigen::Vector2d truth_rel = pad.head<2>() - tb.pos_ned_m.head<2>();
     const Eigen::Vector2d est(pl.estimate.pos_rel_ne_m.x, pl.estimate.pos_rel_ne_m.y);
     if (!settling) {
-      switch (phase) {
-        case Phase::wait_companion:
-          if (endpoint.last_heartbeat_us() != 0 && t >= 1.0) {
-            fc.set_mode(fc::Mode::guided);
-            fc.arm();
-            fc.takeoff(surface_under_start - start.z());
-            phase = Phase::takeoff;
-          } else if (t > 10.0) {
-            silent_companion = true;
-            phase = Phase::done;
-          }
-          break;
-        case Phase::takeoff:
-          if (fc.status().landed_state == fc::LandedState::in_air) {
-            phase = Phase::hold;
-            phase_t0 = t;
-            fc.set_guided_position(Eigen::Vector3d(in.pos_ned_m.x(), in.pos_ned_m.y(),
-                                                   fc.status().pos_target_ned_m.z()),
-                                   s.start.yaw_deg * M_PI / 180);
-          }
-          break;
-        case Phase::hold:
-          if (t - phase_t0 >= opt.hold_s) {
-            fc.set_mode(fc::Mode::land);
-            phase = Phase::land;
-            land_t0 = t;
-          }
-          break;
-        case Phase::land:
-          if (pl.estimate.valid) {
-            est_sq += (est - truth_rel).squaredNorm();
-            ++est_n;
-          }
-          if (opt.kill_companion_after_land_s >= 0 && !r.companion_killed &&
-              t - land_t0 >= opt.kill_companion_after_land_s) {
-            child->kill_now();
-            r.companion_killed = true;
-          }
-          if (sim.truth().touchdown_time_us && r.time_to_land_s == 0) {
-            r.time_to_land_s = *sim.truth().touchdown_time_us * 1e-6 - land_t0;
-            r.precision = fc.status().precland_active;
-          }
-          if (!fc.status().armed) phase = Phase::done;
-          break;
-        case Phase::done:
-          break;
+      if (seq.phase() == Phase::idle) {
+        // The companion must be up (heartbeating) before the flight starts.
+        if (endpoint.last_heartbeat_us() != 0 && t >= 1.0)
+          seq.start(fc);
+        else if (t > 10.0)
+          silent_companion = true;
+      }
+      seq.update(t, fc, in, pl, tb.pos_ned_m, sim.truth().touchdown_time_us);
+      if (seq.phase() == Phase::land && opt.kill_companion_after_land_s >= 0 &&
+          !r.companion_killed && seq.time_in_land_s(t) >= opt.kill_companion_after_land_s) {
+        child->kill_now();
+        r.companion_killed = true;
       }
       if (opt.status && r.ticks % 40 == 0)
-        opt.status({t, kPhase[static_cast<int>(phase)], fc::to_string(fc.status().mode).data(),
-                    pad.z() - tb.pos_ned_m.z(), truth_rel.norm(), pl.estimate.valid,
-                    pl.estimate.valid ? (est - truth_rel).norm() : 0.0,
-                    fw::to_string(pl.setpoints.state), r.fused,
-                    std::max<int64_t>(late_us, 0) * 1e-3});
+        opt.status(
+            {t, LandingSequence::to_string(seq.phase()), fc::to_string(fc.status().mode).data(),
+             pad.z() - tb.pos_ned_m.z(), truth_rel.norm(), pl.estimate.valid,
+             pl.estimate.valid ? (est - truth_rel).norm() : 0.0, fw::to_string(pl.setpoints.state),
+             r.fused, std::max<int64_t>(late_us, 0) * 1e-3});
     }
     sim.step(u);
     ++r.ticks;
@@ -298,9 +268,9 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
     }
   };
 
-  while (sim.time_us() < end_us && phase != Phase::done)
+  while (sim.time_us() < end_us && !seq.done() && !silent_companion)
     tick(false);
-  if (phase == Phase::done && !fc.status().armed)
+  if (seq.done() && !fc.status().armed)
     for (int i = 0; i < 400; ++i)
       tick(true);  // settle on the feet
 
@@ -317,15 +287,17 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
                       " within 10 s; see " + r.companion_log);
   const auto& tb = sim.truth().body;
   r.sim_time_s = sim.time_us() * 1e-6;
-  r.landed = !fc.status().armed && phase == Phase::done && r.time_to_land_s > 0 &&
-             sim.truth().feet_in_contact >= 3;
+  r.time_to_land_s = seq.time_to_land_s();
+  r.precision = seq.precision_at_touchdown();
+  r.landed =
+      !fc.status().armed && seq.done() && r.time_to_land_s > 0 && sim.truth().feet_in_contact >= 3;
   const Eigen::Vector2d err = tb.pos_ned_m.head<2>() - pad.head<2>();
   r.landing_error_n_m = err.x();
   r.landing_error_e_m = err.y();
   r.landing_error_m = err.norm();
   r.within_tolerance = r.landed && r.landing_error_m <= opt.tolerance_m;
   r.yaw_error_deg = wrap_deg(yaw_of(tb.q_ned_body) * 180 / M_PI - s.pad.yaw_deg);
-  r.est_rmse_m = est_n ? std::sqrt(est_sq / static_cast<double>(est_n)) : std::nan("");
+  r.est_rmse_m = seq.est_rmse_m();
   r.final_target_state = fw::to_string(precland.output().setpoints.state);
   r.parser_crc_errors = endpoint.parser_stats().crc_errors;
   r.parser_bytes = endpoint.parser_stats().bytes_in;

@@ -82,6 +82,24 @@ TEST(ScenarioParams, AreSetBeforeTheRunAndBadOnesNameFileLineAndKey) {
   EXPECT_NEAR(store.get(*store.find("PLND_SLOW_ALT")), 1.0, 1e-6);
 }
 
+// The pre-LAND GUIDED hold follows the estimated pad: started 1.2 m off the
+// pad in the paper's wind, the hold point is over the pad when LAND starts;
+// holding the start point instead leaves it where it started.
+TEST(Lockstep, PreLandHoldIsOverThePad) {
+  Scenario s = scenario("paper-x8");
+  s.start.scatter_m = 0;
+  s.start.pos_ned_m = {0.0, 1.2, -5.0};
+  RunOptions over;
+  const RunResult a = run_landing(s, 0, over);
+  RunOptions start_point;
+  start_point.hold_over_pad = false;
+  const RunResult b = run_landing(s, 0, start_point);
+  EXPECT_LT(a.hold_offset_m, 0.10);
+  EXPECT_GT(b.hold_offset_m, 1.0);
+  EXPECT_TRUE(a.landed);
+  EXPECT_LT(a.landing_error_m, 0.10);
+}
+
 TEST(Lockstep, LightQuadLandsOnTheBeam) {
   const Scenario s = scenario("paper-qav210-beam");
   for (uint32_t i = 0; i < 2; ++i) {

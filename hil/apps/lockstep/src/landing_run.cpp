@@ -6,6 +6,7 @@
 #include "perch/fc/mavlink_endpoint.hpp"
 #include "perch/fc/precland_host.hpp"
 #include "perch/hil/closed_loop.hpp"
+#include "perch/hil/landing_sequence.hpp"
 #include "perch/hil/scenario_params.hpp"
 #include "perch/hil/scenario_setup.hpp"
 #include "perch/hil/synthetic_camera.hpp"
@@ -91,19 +92,19 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
   const double surface_under_start = cfg.terrain.surface_down_m(start.x(), start.y());
   const double takeoff_alt = surface_under_start - start.z();
 
-  enum class Phase { takeoff, hold, land, done };
-  Phase phase = Phase::takeoff;
-  fc.set_mode(fc::Mode::guided);
-  fc.arm();
-  fc.takeoff(takeoff_alt);
-  double phase_t0 = 0;
-  double land_t0 = 0;
-  double est_sq = 0;
-  uint64_t est_n = 0;
+  LandingSequenceConfig lcfg;
+  lcfg.takeoff_alt_m = takeoff_alt;
+  lcfg.start_yaw_rad = s.start.yaw_deg * M_PI / 180;
+  lcfg.hold_s = opt.hold_s;
+  lcfg.hold_over_pad = opt.hold_over_pad;
+  lcfg.pad_ned_m = pad;
+  LandingSequence seq(lcfg);
+  seq.start(fc);
+  using Phase = LandingSequence::Phase;
   uint64_t arrived_total = 0;
   const uint64_t end_us = static_cast<uint64_t>(s.timeout_s * 1e6);
 
-  while (sim.time_us() < end_us && phase != Phase::done) {
+  while (sim.time_us() < end_us && !seq.done()) {
     const uint64_t now = sim.time_us();
     const double t = now * 1e-6;
     // Link: LANDING_TARGET frames that have arrived, through the parser.
@@ -126,64 +127,30 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
         ++r.rejected;
     }
 
-    switch (phase) {
-      case Phase::takeoff:
-        if (fc.status().landed_state == fc::LandedState::in_air) {
-          phase = Phase::hold;
-          phase_t0 = t;
-          // Hold above the take-off point in the navigation frame (its GPS-grade
-          // error would otherwise move the vehicle off the scenario's start).
-          fc.set_guided_position(
-              Eigen::Vector3d(in.pos_ned_m.x(), in.pos_ned_m.y(), fc.status().pos_target_ned_m.z()),
-              s.start.yaw_deg * M_PI / 180);
-        }
-        break;
-      case Phase::hold:
-        if (t - phase_t0 >= opt.hold_s) {
-          fc.set_mode(fc::Mode::land);
-          phase = Phase::land;
-          land_t0 = t;
-        }
-        break;
-      case Phase::land:
-        if (pl.estimate.valid) {
-          const Eigen::Vector2d truth_rel = pad.head<2>() - sim.truth().body.pos_ned_m.head<2>();
-          const Eigen::Vector2d est(pl.estimate.pos_rel_ne_m.x, pl.estimate.pos_rel_ne_m.y);
-          est_sq += (est - truth_rel).squaredNorm();
-          ++est_n;
-        }
-        if (!fc.status().armed) phase = Phase::done;
-        break;
-      case Phase::done:
-        break;
-    }
-    if (sim.truth().touchdown_time_us && phase == Phase::land && r.time_to_land_s == 0) {
-      r.time_to_land_s = *sim.truth().touchdown_time_us * 1e-6 - land_t0;
-      r.precision = fc.status().precland_active;
-    }
+    seq.update(t, fc, in, pl, sim.truth().body.pos_ned_m, sim.truth().touchdown_time_us);
+    const Phase phase = seq.phase();
 
     if (opt.csv && r.ticks % static_cast<uint64_t>(opt.csv_every) == 0) {
       const auto& tb = sim.truth().body;
       const Eigen::Vector2d rel = pad.head<2>() - tb.pos_ned_m.head<2>();
-      *opt.csv << t << ',' << static_cast<int>(phase) << ',' << static_cast<int>(fc.status().mode)
-               << ',' << fc.status().armed << ',' << tb.pos_ned_m.x() << ',' << tb.pos_ned_m.y()
-               << ',' << tb.pos_ned_m.z() << ',' << yaw_of(tb.q_ned_body) * 180 / M_PI << ','
-               << in.pos_ned_m.x() << ',' << in.pos_ned_m.y() << ',' << in.pos_ned_m.z() << ','
-               << rel.x() << ',' << rel.y() << ',' << pl.estimate.valid << ','
-               << pl.estimate.pos_rel_ne_m.x << ',' << pl.estimate.pos_rel_ne_m.y << ','
-               << fw::to_string(pl.setpoints.state) << ',' << pl.setpoints.vel_ne_mps.x << ','
-               << pl.setpoints.vel_ne_mps.y << ',' << pl.setpoints.vel_d_mps << ',' << arrived_total
-               << ',' << r.fused << ',' << fw::to_string(pl.last_reject) << ','
-               << sim.truth().wind_ned_mps.x() << ',' << sim.truth().wind_ned_mps.y() << ','
-               << fc.status().throttle << ',' << fc.status().touchdown_suspected << ','
-               << sim.truth().feet_in_contact << ',' << tb.vel_ned_mps.x() << ','
-               << tb.vel_ned_mps.y() << '\n';
+      *opt.csv << t << ',' << static_cast<int>(phase) - 1 << ','
+               << static_cast<int>(fc.status().mode) << ',' << fc.status().armed << ','
+               << tb.pos_ned_m.x() << ',' << tb.pos_ned_m.y() << ',' << tb.pos_ned_m.z() << ','
+               << yaw_of(tb.q_ned_body) * 180 / M_PI << ',' << in.pos_ned_m.x() << ','
+               << in.pos_ned_m.y() << ',' << in.pos_ned_m.z() << ',' << rel.x() << ',' << rel.y()
+               << ',' << pl.estimate.valid << ',' << pl.estimate.pos_rel_ne_m.x << ','
+               << pl.estimate.pos_rel_ne_m.y << ',' << fw::to_string(pl.setpoints.state) << ','
+               << pl.setpoints.vel_ne_mps.x << ',' << pl.setpoints.vel_ne_mps.y << ','
+               << pl.setpoints.vel_d_mps << ',' << arrived_total << ',' << r.fused << ','
+               << fw::to_string(pl.last_reject) << ',' << sim.truth().wind_ned_mps.x() << ','
+               << sim.truth().wind_ned_mps.y() << ',' << fc.status().throttle << ','
+               << fc.status().touchdown_suspected << ',' << sim.truth().feet_in_contact << ','
+               << tb.vel_ned_mps.x() << ',' << tb.vel_ned_mps.y() << '\n';
     }
 
     if (opt.status && r.ticks % static_cast<uint64_t>(opt.status_every) == 0) {
-      static const char* const kPhase[] = {"takeoff", "hold", "land", "done"};
       const auto& tb = sim.truth().body;
-      opt.status({t, kPhase[static_cast<int>(phase)], fc::to_string(fc.status().mode).data(),
+      opt.status({t, LandingSequence::to_string(phase), fc::to_string(fc.status().mode).data(),
                   pad.z() - tb.pos_ned_m.z(), (tb.pos_ned_m.head<2>() - pad.head<2>()).norm(),
                   fw::to_string(pl.setpoints.state), r.observations});
     }
@@ -192,7 +159,7 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
 
     // The vision source sees the new truth; its results go on the link.
     const bool vision_alive = opt.vision_stops_after_land_s < 0 || phase != Phase::land ||
-                              t - land_t0 < opt.vision_stops_after_land_s;
+                              seq.time_in_land_s(t) < opt.vision_stops_after_land_s;
     camera->update(sim.time_us(), sim.truth().body, fc.last_input().q_ned_body);
     for (const CameraObservation& o : camera->take_arrived(UINT64_MAX)) {
       if (!vision_alive) continue;
@@ -213,7 +180,7 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
 
   // Let the vehicle settle on its feet (motors stopped) before measuring where
   // the sensor ended up.
-  if (phase == Phase::done) {
+  if (seq.done()) {
     for (int i = 0; i < 400; ++i) {
       sim.step(fc.update(to_fc_input(sim.sensors(), std::nullopt)));
       ++r.ticks;
@@ -221,13 +188,16 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
   }
   const auto& tb = sim.truth().body;
   r.sim_time_s = sim.time_us() * 1e-6;
-  r.landed = !fc.status().armed && phase == Phase::done && sim.truth().feet_in_contact >= 3;
+  r.landed = !fc.status().armed && seq.done() && sim.truth().feet_in_contact >= 3;
+  r.time_to_land_s = seq.time_to_land_s();
+  r.precision = seq.precision_at_touchdown();
+  r.hold_offset_m = seq.hold_offset_at_land_m();
   const Eigen::Vector2d err = tb.pos_ned_m.head<2>() - pad.head<2>();
   r.landing_error_n_m = err.x();
   r.landing_error_e_m = err.y();
   r.landing_error_m = err.norm();
   r.yaw_error_deg = wrap_deg(yaw_of(tb.q_ned_body) * 180 / M_PI - s.pad.yaw_deg);
-  r.est_rmse_m = est_n ? std::sqrt(est_sq / static_cast<double>(est_n)) : std::nan("");
+  r.est_rmse_m = seq.est_rmse_m();
   r.final_target_state = fw::to_string(precland.output().setpoints.state);
   r.parser_crc_errors = endpoint.parser_stats().crc_errors;
   return r;

@@ -4,10 +4,10 @@
 // source whose LANDING_TARGETs travel through the real encoder and parser
 // (with the scenario's latency and link faults). Deterministic for a seed.
 //
-// Sequence: GUIDED, arm, NAV_TAKEOFF to the start height, hold the start
-// point for `hold_s`, then LAND (precision landing when the library has the
-// target). The run ends when the vehicle disarms or at the scenario's
-// timeout.
+// Sequence (landing_sequence.hpp): GUIDED, arm, NAV_TAKEOFF to the start
+// height, hold over the estimated pad for `hold_s`, then LAND (precision
+// landing when the library has the target). The run ends when the vehicle
+// disarms or at the scenario's timeout.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -27,6 +27,8 @@ using VisionFactory = std::function<std::unique_ptr<VisionSource>(
 struct RunOptions {
   VisionFactory vision;
   double hold_s = 3.0;
+  /// Pre-LAND hold follows the estimated pad (landing_sequence.hpp).
+  bool hold_over_pad = true;
   /// Per-tick CSV (every `csv_every` ticks) when non-null.
   std::ostream* csv = nullptr;
   int csv_every = 4;
@@ -56,6 +58,7 @@ struct RunResult {
   double yaw_error_deg = 0;
   double time_to_land_s = 0;  // LAND to touchdown
   double est_rmse_m = 0;      // horizontal, while the estimate was valid in LAND
+  double hold_offset_m = 0;   // pre-LAND hold point to the pad (truth) at the switch
   uint64_t observations = 0, fused = 0, rejected = 0;
   uint64_t parser_crc_errors = 0;
   std::string final_target_state;
