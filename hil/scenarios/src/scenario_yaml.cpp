@@ -220,8 +220,8 @@ void read(Section& root, Scenario& s) {
       Section b = c.sub("blackout");
       b.number("rate_hz", s.camera.blackout_rate_hz, 0, 10);
       b.number("duration_s", s.camera.blackout_s, 0, 60);
+      b.number("after_land_s", s.camera.blackout_after_land_s, 0, 600);
     }
-    c.number("clock_offset_ms", s.camera.clock_offset_ms, -1e7, 1e7);
     c.number("lighting", s.camera.lighting, 0.05, 4);
   }
   {
@@ -305,6 +305,12 @@ ScenarioLoad load_scenario_file(const std::string& path) {
   std::stringstream ss;
   ss << f.rdbuf();
   ScenarioLoad out = load_scenario_string(ss.str(), path);
+  if (out.scenario && !out.scenario->pad.layout.empty() && out.scenario->pad.layout[0] != '/') {
+    // A pad file is named relative to the scenario's folder.
+    const size_t slash = path.find_last_of('/');
+    if (slash != std::string::npos)
+      out.scenario->pad.layout = path.substr(0, slash + 1) + out.scenario->pad.layout;
+  }
   if (out.scenario && out.scenario->name.empty()) {
     // Default name: the file's stem.
     const size_t slash = path.find_last_of('/');

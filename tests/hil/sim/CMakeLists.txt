@@ -6,3 +6,9 @@ if(TARGET perch::hil_landing)
     LABELS hil)
   add_dependencies(perch_hil_lockstep_tests perch-hil perch-hil-campaign perch-hil-lockstep)
 endif()
+if(TARGET perch::hil_vision)
+  perch_add_gtest(perch_hil_rendered_faults_tests
+    SOURCES rendered_faults_test.cpp
+    LIBS perch::hil_vision
+    LABELS hil)
+endif()

@@ -23,6 +23,21 @@ std::string all_errors(const ScenarioLoad& l) {
   return s;
 }
 
+// camera.clock_offset_ms was parsed but never used; it is gone, and a file
+// that still sets it is told so (the real-time mode has a real offset between
+// the companion's CLOCK_MONOTONIC and the flight controller's boot clock,
+// which TIMESYNC absorbs). A params: entry must be a number.
+TEST(Scenario, RemovedAndMalformedKeysAreErrors) {
+  const ScenarioLoad l = load_scenario_string(
+      "vehicle: x8\ncamera:\n  clock_offset_ms: 20\nparams:\n  PLND_LAG_S: soon\n", "old.yaml");
+  EXPECT_FALSE(l.ok());
+  const std::string e = all_errors(l);
+  EXPECT_NE(e.find("old.yaml:3: camera.clock_offset_ms: unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("old.yaml:5: params.PLND_LAG_S: expected a number, got 'soon'"),
+            std::string::npos)
+      << e;
+}
+
 TEST(Scenario, EveryShippedFileLoadsAndTheRequiredOnesExist) {
   std::set<std::string> names;
   for (const auto& entry : std::filesystem::directory_iterator(scenario_dir())) {

@@ -1,5 +1,6 @@
 #include "perch/hil/landing_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 
@@ -129,6 +130,8 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
 
     seq.update(t, fc, in, pl, sim.truth().body.pos_ned_m, sim.truth().touchdown_time_us);
     const Phase phase = seq.phase();
+    r.max_retries = std::max<uint32_t>(r.max_retries, pl.setpoints.retries);
+    r.states_seen |= 1u << static_cast<unsigned>(pl.setpoints.state);
 
     if (opt.csv && r.ticks % static_cast<uint64_t>(opt.csv_every) == 0) {
       const auto& tb = sim.truth().body;
@@ -158,9 +161,18 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
     ++r.ticks;
 
     // The vision source sees the new truth; its results go on the link.
+    // A dead companion sends nothing; a blacked-out camera captures nothing
+    // (frames already captured still arrive). Neither renders a frame.
+    const double in_land_s = seq.time_in_land_s(t);
     const bool vision_alive = opt.vision_stops_after_land_s < 0 || phase != Phase::land ||
-                              seq.time_in_land_s(t) < opt.vision_stops_after_land_s;
-    camera->update(sim.time_us(), sim.truth().body, fc.last_input().q_ned_body);
+                              in_land_s < opt.vision_stops_after_land_s;
+    const double blackout_at = s.camera.blackout_after_land_s;
+    const bool blacked_out = blackout_at >= 0 && phase == Phase::land && in_land_s >= blackout_at &&
+                             in_land_s < blackout_at + s.camera.blackout_s;
+    if (vision_alive && !blacked_out)
+      camera->update(sim.time_us(), sim.truth().body, fc.last_input().q_ned_body);
+    else if (blacked_out)
+      ++r.blackout_ticks;
     for (const CameraObservation& o : camera->take_arrived(UINT64_MAX)) {
       if (!vision_alive) continue;
       ++arrived_total;
@@ -200,6 +212,7 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
   r.est_rmse_m = seq.est_rmse_m();
   r.final_target_state = fw::to_string(precland.output().setpoints.state);
   r.parser_crc_errors = endpoint.parser_stats().crc_errors;
+  r.camera = camera->counters();
   return r;
 }
 

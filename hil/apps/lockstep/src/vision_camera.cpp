@@ -1,7 +1,10 @@
 #include "perch/hil/vision_camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
+
+#include <opencv2/core.hpp>
 
 #include "perch/companion/calibration.hpp"
 #include "perch/companion/mount.hpp"
@@ -14,6 +17,7 @@ namespace perch::hil {
 namespace {
 
 constexpr uint64_t kVisionStream = 103;
+constexpr double kDecoyOffsetM = 0.6;
 
 companion::CameraMount mount_for(const Eigen::Vector3d& cam_pos_body_m) {
   companion::CameraMount m;
@@ -27,11 +31,12 @@ companion::CameraMount mount_for(const Eigen::Vector3d& cam_pos_body_m) {
 class VisionCamera : public VisionSource {
  public:
   VisionCamera(std::shared_ptr<const render::Renderer> renderer, companion::Pipeline pipeline,
-               render::Scene scene, companion::CameraMount mount,
+               render::Scene scene, render::Imaging imaging, companion::CameraMount mount,
                const SyntheticCameraConfig& delivery, uint64_t seed)
       : renderer_(std::move(renderer)),
         pipeline_(std::move(pipeline)),
         scene_(std::move(scene)),
+        imaging_(imaging),
         mount_(std::move(mount)),
         cfg_(delivery),
         rng_(seed, kVisionStream),
@@ -61,10 +66,11 @@ class VisionCamera : public VisionSource {
     Eigen::Isometry3d world_from_body = Eigen::Isometry3d::Identity();
     world_from_body.linear() = truth.q_ned_body.toRotationMatrix();
     world_from_body.translation() = truth.pos_ned_m;
-    const cv::Mat gray =
-        renderer_->render(scene_, render::camera_pose(world_from_body, mount_), render::Imaging{},
-                          seed_ * 1000003ULL + counters_.frames);
+    const cv::Mat gray = renderer_->render(scene_, render::camera_pose(world_from_body, mount_),
+                                           imaging_, seed_ * 1000003ULL + counters_.frames);
+    counters_.last_frame_mean_dn = cv::mean(gray)[0];
     const companion::FrameResult r = pipeline_.process(gray, static_cast<int64_t>(now_us), nav_q);
+    counters_.foreign_tags = static_cast<uint64_t>(pipeline_.detector().rejected_foreign_ids());
     if (!r.ok()) {
       ++counters_.out_of_view;
       return;
@@ -100,6 +106,7 @@ class VisionCamera : public VisionSource {
   std::shared_ptr<const render::Renderer> renderer_;
   companion::Pipeline pipeline_;
   render::Scene scene_;
+  render::Imaging imaging_;
   companion::CameraMount mount_;
   SyntheticCameraConfig cfg_;
   sim::Rng rng_;
@@ -109,6 +116,19 @@ class VisionCamera : public VisionSource {
   std::deque<CameraObservation> in_flight_;
   CameraCounters counters_;
 };
+
+// A wrong pad: the same tags with ids the real pad does not use, its centre
+// `offset_m` to the pad's east (inside the C270's view from a few metres).
+companion::PadLayout decoy_of(const companion::PadLayout& pad) {
+  companion::PadLayout d = pad;
+  d.name = pad.name + "-decoy";
+  int max_id = 0;
+  for (const companion::PadTag& t : pad.tags)
+    max_id = std::max(max_id, t.id);
+  for (companion::PadTag& t : d.tags)
+    t.id += max_id + 1;
+  return d;
+}
 
 }  // namespace
 
@@ -123,11 +143,23 @@ VisionFactory rendered_vision_factory(std::string* error) {
     if (error) *error = "pad: " + pad.error();
     return {};
   }
-  auto renderer = std::make_shared<const render::Renderer>(*calib);
+  // One sample per pixel, as the real-time mode renders (hil/realtime): the
+  // tag edges are then aliased like a real C270's, and a frame costs a
+  // quarter of the supersampled one (perf: Renderer::render was 52 % of a
+  // rendered lockstep landing at supersample 2, libapriltag 32 %).
+  render::RendererOptions ropt;
+  ropt.supersample = 1;
+  auto renderer = std::make_shared<const render::Renderer>(*calib, ropt);
   const companion::Calibration cal = *calib;
-  const companion::PadLayout layout = *pad;
-  return [renderer, cal, layout](const Scenario& s, const sim::SimConfig& cfg,
-                                 uint64_t seed) -> std::unique_ptr<VisionSource> {
+  const companion::PadLayout default_layout = *pad;
+  return [renderer, cal, default_layout](const Scenario& s, const sim::SimConfig& cfg,
+                                         uint64_t seed) -> std::unique_ptr<VisionSource> {
+    companion::PadLayout layout = default_layout;
+    if (!s.pad.layout.empty()) {
+      auto custom = companion::load_pad(s.pad.layout);
+      if (!custom) return nullptr;
+      layout = *custom;
+    }
     const companion::CameraMount mount = mount_for(cfg.airframe.camera_pos_body_m);
     auto pipeline = companion::Pipeline::create(cal, layout, mount, companion::PipelineConfig{});
     if (!pipeline) return nullptr;
@@ -138,9 +170,16 @@ VisionFactory rendered_vision_factory(std::string* error) {
     world_from_pad.translation() =
         Eigen::Vector3d(s.pad.pos_ned_m[0], s.pad.pos_ned_m[1], s.pad.pos_ned_m[2]);
     scene.pads.push_back({layout, world_from_pad, 0.02});
+    if (s.pad.decoy) {
+      Eigen::Isometry3d world_from_decoy = world_from_pad;
+      world_from_decoy.translation() += Eigen::Vector3d(0, kDecoyOffsetM, 0);
+      scene.pads.push_back({decoy_of(layout), world_from_decoy, 0.02});
+    }
     scene.ground.seed = seed;
+    render::Imaging imaging;
+    imaging.exposure = s.camera.lighting;
     return std::make_unique<VisionCamera>(
-        renderer, std::move(pipeline).value(), std::move(scene), mount,
+        renderer, std::move(pipeline).value(), std::move(scene), imaging, mount,
         synthetic_camera_config(s, cfg.airframe.camera_pos_body_m), seed);
   };
 }

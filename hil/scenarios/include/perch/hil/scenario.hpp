@@ -61,16 +61,18 @@ struct Scenario {
     double drop_rate = 0.0;         // independent frame loss
     double blackout_rate_hz = 0.0;  // Poisson rate of blackouts
     double blackout_s = 1.0;        // length of each blackout
-    double clock_offset_ms = 0.0;   // companion clock minus flight-controller clock
-    double lighting = 1.0;          // renderer brightness scale
+    /// One blackout of `blackout_s` this long after LAND starts; < 0 none.
+    double blackout_after_land_s = -1.0;
+    double lighting = 1.0;  // rendered vision: exposure (1 = white paper at ~224 DN)
   } camera;
 
   struct Pad {
     std::array<double, 3> pos_ned_m{0, 0, 0};
     double yaw_deg = 0.0;
-    std::string layout;  // pad file (companion format); empty: the default pad
+    std::string layout;  // pad file (companion format), relative to the scenario file's
+                         // folder unless absolute; empty: the default pad
     std::optional<Structure> structure;
-    bool decoy = false;  // a wrong pad's tags in view
+    bool decoy = false;  // rendered vision: a second pad with other ids beside it
   } pad;
 
   struct Start {

@@ -62,6 +62,10 @@ struct RunResult {
   uint64_t observations = 0, fused = 0, rejected = 0;
   uint64_t parser_crc_errors = 0;
   std::string final_target_state;
+  uint32_t max_retries = 0;     // the target-lost policy's retry count, highest seen
+  uint32_t states_seen = 0;     // bit (1 << fw::TargetState) for every state visited
+  uint64_t blackout_ticks = 0;  // ticks inside camera.blackout.after_land_s's window
+  CameraCounters camera;        // the vision source's counters at the end
   double sim_time_s = 0;
   uint64_t ticks = 0;
 };

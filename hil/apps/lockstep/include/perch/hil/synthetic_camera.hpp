@@ -61,6 +61,8 @@ struct CameraObservation {
 
 struct CameraCounters {
   uint64_t frames = 0, out_of_view = 0, dropped = 0, blacked_out = 0, delivered = 0;
+  uint64_t foreign_tags = 0;      // rendered: detections of ids not on the pad (decoys), ignored
+  double last_frame_mean_dn = 0;  // rendered: mean grey level of the last frame (exposure)
 };
 
 /// What the landing run asks of a vision source (synthetic or rendered).
