@@ -317,9 +317,14 @@ void FlightController::run_flight(double dt) {
     sinking_seen_ = true;
   const bool sinking_blocked = sinking_seen_ && v.z() < 0.4 * vzff;
   touchdown_timer_s_ = sinking_blocked ? touchdown_timer_s_ + dt : 0.0;
-  if (!landing_now || vzff < 0) touchdown_latched_ = false;
-  if (landing_now && (touchdown_timer_s_ >= 0.1 || land_.maybe_landed())) touchdown_latched_ = true;
-  const bool soft = touchdown_latched_;
+  // Falling clearly faster than commanded means it was not on the ground (a
+  // vertical gust can stall the descent for 0.1 s in the air): release.
+  if (!landing_now || vzff < 0 || v.z() > vzff + 0.25) touchdown_latched_ = false;
+  if (landing_now && touchdown_timer_s_ >= 0.1) touchdown_latched_ = true;
+  // The land detector's "maybe" (throttle at its lower limit, small
+  // accelerations) can also hold briefly in a fast descent: it softens
+  // without latching, as before.
+  const bool soft = touchdown_latched_ || (landing_now && land_.maybe_landed());
 
   double thrust;
   Eigen::Quaterniond q_tgt;
@@ -365,8 +370,10 @@ void FlightController::run_flight(double dt) {
     // make room for them (rotors lifting one side, the frame pivoting
     // downwind). As ArduCopter does after land_complete_maybe, clear the
     // integrators and let the throttle have priority: attitude authority
-    // shrinks with the collective as it spools down.
-    att_.reset();
+    // shrinks with the collective as it spools down. Yaw too: at idle a yaw
+    // demand (the first foot's friction twists the frame) would make the
+    // mixer raise the collective, unload the feet and, in gusts to 9 m/s,
+    // tip the frame over (gusty).
     const double authority = constrain(thrust / std::max(pos_.thr_hover(), 0.05), 0.0, 1.0);
     d.roll *= authority;
     d.pitch *= authority;
