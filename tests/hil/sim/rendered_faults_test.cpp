@@ -121,7 +121,8 @@ TEST(RenderedScenarioKeys, LightingSetsTheExposure) {
 // looks for: a pad with ids 10–12 is found (no foreign ids) and its landing
 // point is where it is.
 TEST(RenderedScenarioKeys, PadLayoutChoosesThePadFile) {
-  const std::string path = "rendered_faults_pad.yaml";
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "perch_rendered_faults_pad.yaml").string();
   {
     std::ofstream f(path);
     f << "name: other-ids\nfamily: tag36h11\ntags:\n"
@@ -130,7 +131,7 @@ TEST(RenderedScenarioKeys, PadLayoutChoosesThePadFile) {
          "  - {id: 12, side_m: 0.056, centre_m: [0.06, 0.0575], yaw_deg: 0}\n";
   }
   Scenario s = scenario("");
-  s.pad.layout = std::filesystem::absolute(path).string();
+  s.pad.layout = path;
   CameraObservation o;
   const CameraCounters c = one_frame(s, &o);
   EXPECT_EQ(c.delivered, 1u);
