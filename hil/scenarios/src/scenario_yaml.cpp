@@ -104,6 +104,26 @@ class Section {
     }
     out = v;
   }
+  /// A mapping of NAME: number, in file order.
+  void number_map(const std::string& k, std::vector<ParamOverride>& out) {
+    const YAML::Node n = get(k);
+    if (!n) return;
+    if (!n.IsMap()) {
+      error(n, key(k), "expected a mapping of NAME: value");
+      return;
+    }
+    for (const auto& kv : n) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string nk = k + "." + name;
+      double v;
+      if (name.empty() || name.size() > 16) {
+        error(kv.first, key(nk), "a parameter name has 1 to 16 characters");
+        continue;
+      }
+      if (!scalar_number(kv.second, nk, v)) continue;
+      out.push_back({name, v, kv.first.Mark().line + 1});
+    }
+  }
   void error(const YAML::Node& n, const std::string& k, const std::string& problem) {
     errs_.push_back({file_, n.Mark().line >= 0 ? n.Mark().line + 1 : 0, k, problem});
   }
@@ -200,8 +220,8 @@ void read(Section& root, Scenario& s) {
       Section b = c.sub("blackout");
       b.number("rate_hz", s.camera.blackout_rate_hz, 0, 10);
       b.number("duration_s", s.camera.blackout_s, 0, 60);
+      b.number("after_land_s", s.camera.blackout_after_land_s, 0, 600);
     }
-    c.number("clock_offset_ms", s.camera.clock_offset_ms, -1e7, 1e7);
     c.number("lighting", s.camera.lighting, 0.05, 4);
   }
   {
@@ -238,6 +258,7 @@ void read(Section& root, Scenario& s) {
     l.number("byte_corrupt_rate", s.link.byte_corrupt_rate, 0, 1);
     l.number("byte_drop_rate", s.link.byte_drop_rate, 0, 1);
   }
+  root.number_map("params", s.params);
   // The start must be above the pad surface (NED: smaller down).
   const double surface = s.pad.pos_ned_m[2];
   if (s.start.pos_ned_m[2] > surface - 0.5) {
@@ -265,6 +286,7 @@ ScenarioLoad load_scenario_string(const std::string& yaml, const std::string& or
     return out;
   }
   Scenario s;
+  s.source = origin;
   {
     Section root(origin, out.errors, doc, "");
     read(root, s);
@@ -283,6 +305,12 @@ ScenarioLoad load_scenario_file(const std::string& path) {
   std::stringstream ss;
   ss << f.rdbuf();
   ScenarioLoad out = load_scenario_string(ss.str(), path);
+  if (out.scenario && !out.scenario->pad.layout.empty() && out.scenario->pad.layout[0] != '/') {
+    // A pad file is named relative to the scenario's folder.
+    const size_t slash = path.find_last_of('/');
+    if (slash != std::string::npos)
+      out.scenario->pad.layout = path.substr(0, slash + 1) + out.scenario->pad.layout;
+  }
   if (out.scenario && out.scenario->name.empty()) {
     // Default name: the file's stem.
     const size_t slash = path.find_last_of('/');

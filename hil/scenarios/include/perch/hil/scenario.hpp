@@ -27,7 +27,18 @@ struct Structure {
   double yaw_deg = 0.0;       // long axis from north
 };
 
+/// One `params:` entry: a flight-controller or PLND_* parameter set before
+/// the run, as a ground station would. The loader checks the form; the names
+/// and ranges are checked against the controller's table by
+/// check_scenario_params() (hil/apps/lockstep).
+struct ParamOverride {
+  std::string name;
+  double value = 0.0;
+  int line = 0;  // 1-based line in `Scenario::source`
+};
+
 struct Scenario {
+  std::string source;  // the file (or origin) it was loaded from
   std::string name;
   std::string description;
   VehicleKind vehicle = VehicleKind::x8;
@@ -50,16 +61,18 @@ struct Scenario {
     double drop_rate = 0.0;         // independent frame loss
     double blackout_rate_hz = 0.0;  // Poisson rate of blackouts
     double blackout_s = 1.0;        // length of each blackout
-    double clock_offset_ms = 0.0;   // companion clock minus flight-controller clock
-    double lighting = 1.0;          // renderer brightness scale
+    /// One blackout of `blackout_s` this long after LAND starts; < 0 none.
+    double blackout_after_land_s = -1.0;
+    double lighting = 1.0;  // rendered vision: exposure (1 = white paper at ~224 DN)
   } camera;
 
   struct Pad {
     std::array<double, 3> pos_ned_m{0, 0, 0};
     double yaw_deg = 0.0;
-    std::string layout;  // pad file (companion format); empty: the default pad
+    std::string layout;  // pad file (companion format), relative to the scenario file's
+                         // folder unless absolute; empty: the default pad
     std::optional<Structure> structure;
-    bool decoy = false;  // a wrong pad's tags in view
+    bool decoy = false;  // rendered vision: a second pad with other ids beside it
   } pad;
 
   struct Start {
@@ -79,6 +92,8 @@ struct Scenario {
     double byte_corrupt_rate = 0.0;
     double byte_drop_rate = 0.0;
   } link;
+
+  std::vector<ParamOverride> params;  // in file order
 };
 
 struct ScenarioError {

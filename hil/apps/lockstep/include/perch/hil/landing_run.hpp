@@ -4,10 +4,10 @@
 // source whose LANDING_TARGETs travel through the real encoder and parser
 // (with the scenario's latency and link faults). Deterministic for a seed.
 //
-// Sequence: GUIDED, arm, NAV_TAKEOFF to the start height, hold the start
-// point for `hold_s`, then LAND (precision landing when the library has the
-// target). The run ends when the vehicle disarms or at the scenario's
-// timeout.
+// Sequence (landing_sequence.hpp): GUIDED, arm, NAV_TAKEOFF to the start
+// height, hold over the estimated pad for `hold_s`, then LAND (precision
+// landing when the library has the target). The run ends when the vehicle
+// disarms or at the scenario's timeout.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -27,6 +27,8 @@ using VisionFactory = std::function<std::unique_ptr<VisionSource>(
 struct RunOptions {
   VisionFactory vision;
   double hold_s = 3.0;
+  /// Pre-LAND hold follows the estimated pad (landing_sequence.hpp).
+  bool hold_over_pad = true;
   /// Per-tick CSV (every `csv_every` ticks) when non-null.
   std::ostream* csv = nullptr;
   int csv_every = 4;
@@ -56,9 +58,14 @@ struct RunResult {
   double yaw_error_deg = 0;
   double time_to_land_s = 0;  // LAND to touchdown
   double est_rmse_m = 0;      // horizontal, while the estimate was valid in LAND
+  double hold_offset_m = 0;   // pre-LAND hold point to the pad (truth) at the switch
   uint64_t observations = 0, fused = 0, rejected = 0;
   uint64_t parser_crc_errors = 0;
   std::string final_target_state;
+  uint32_t max_retries = 0;     // the target-lost policy's retry count, highest seen
+  uint32_t states_seen = 0;     // bit (1 << fw::TargetState) for every state visited
+  uint64_t blackout_ticks = 0;  // ticks inside camera.blackout.after_land_s's window
+  CameraCounters camera;        // the vision source's counters at the end
   double sim_time_s = 0;
   uint64_t ticks = 0;
 };
