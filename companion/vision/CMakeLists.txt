@@ -1,11 +1,12 @@
 # perch::companion_vision: AprilTag detection (libapriltag), region tracking,
 # multi-tag pad pose (OpenCV PnP) and the pure per-frame pipeline.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d video)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
 
 add_library(perch_companion_vision
   src/detector.cpp
+  src/corner_refiner.cpp
   src/region_tracker.cpp
   src/pose_solver.cpp
   src/pipeline.cpp)

@@ -1,5 +1,8 @@
 #include "perch/companion/detector.hpp"
 
+#include <cstdlib>
+#include <map>
+
 extern "C" {
 #include <apriltag.h>
 #include <tag16h5.h>
@@ -13,6 +16,20 @@ struct TagDetector::Impl {
   apriltag_family_t* family = nullptr;
   void (*destroy_family)(apriltag_family_t*) = nullptr;
   apriltag_detector_t* detector = nullptr;
+  std::map<int, TagTemplate> templates;  // by id, built on first use
+  const TagTemplate& tag_template(int id, int px_per_module) {
+    auto it = templates.find(id);
+    if (it != templates.end()) return it->second;
+    image_u8_t* im = apriltag_to_image(family, id);
+    const cv::Mat bitmap(im->height, im->width, CV_8UC1, im->buf, static_cast<size_t>(im->stride));
+    TagTemplate t =
+        make_tag_template(bitmap, static_cast<int>(family->width_at_border), px_per_module);
+    // image_u8_destroy is not exported by Debian's libapriltag; the image
+    // and its buffer are two calloc'ed blocks (image_u8_create_stride).
+    std::free(im->buf);
+    std::free(im);
+    return templates.emplace(id, std::move(t)).first->second;
+  }
   ~Impl() {
     if (detector) apriltag_detector_destroy(detector);
     if (family) destroy_family(family);
@@ -81,10 +98,29 @@ std::vector<TagDetection> TagDetector::detect(const cv::Mat& gray, const cv::Rec
     for (int k = 0; k < 4; ++k)
       t.corners_px[k] = {d->p[k][0] + ox, d->p[k][1] + oy};
     t.centre_px = {d->c[0] + ox, d->c[1] + oy};
+    refine(gray, t);
     out.push_back(t);
   }
   apriltag_detections_destroy(dets);
   return out;
+}
+
+void TagDetector::refine(const cv::Mat& gray, TagDetection& t) {
+  const CornerRefineConfig& rc = config_.corner_refine;
+  const double side_px =
+      0.25 *
+      (cv::norm(t.corners_px[0] - t.corners_px[1]) + cv::norm(t.corners_px[1] - t.corners_px[2]) +
+       cv::norm(t.corners_px[2] - t.corners_px[3]) + cv::norm(t.corners_px[3] - t.corners_px[0]));
+  if (!(side_px < rc.max_side_px)) return;
+  const auto r =
+      refine_corners(gray, impl_->tag_template(t.id, rc.template_px_per_module), t.corners_px, rc);
+  if (!r) {
+    ++refine_failures_;
+    return;
+  }
+  t.corners_px = r->corners_px;
+  t.centre_px = r->centre_px;
+  t.corners_refined = true;
 }
 
 }  // namespace perch::companion

@@ -17,6 +17,8 @@ const char* to_string(FrameStatus status) {
       return "solver_failed";
     case FrameStatus::kRmsTooHigh:
       return "rms_too_high";
+    case FrameStatus::kAmbiguous:
+      return "ambiguous";
     case FrameStatus::kBadFrame:
       return "bad_frame";
   }
@@ -152,8 +154,12 @@ FrameResult Pipeline::process(const cv::Mat& gray, int64_t capture_time_us,
     case PoseStatus::kRmsTooHigh:
       result.status = FrameStatus::kRmsTooHigh;
       break;
+    case PoseStatus::kAmbiguous:
+      result.status = FrameStatus::kAmbiguous;
+      break;
   }
-  if (!result.ok()) {
+  const bool ambiguous = result.status == FrameStatus::kAmbiguous;
+  if (!result.ok() && !ambiguous) {
     if (result.status == FrameStatus::kNoPadTags) ++counters_.no_pad_tags;
     if (result.status == FrameStatus::kSolverFailed) ++counters_.solver_failed;
     if (result.status == FrameStatus::kRmsTooHigh) ++counters_.rms_too_high;
@@ -161,15 +167,23 @@ FrameResult Pipeline::process(const cv::Mat& gray, int64_t capture_time_us,
     previous_.reset();
     return result;
   }
-  ++counters_.ok;
   const PadPose& pose = result.estimate.pose;
   result.landing_point_camera_m = pose.landing_point_camera_m;
   result.landing_point_body_m = body_from_camera * pose.landing_point_camera_m;
   const Eigen::Matrix3d body_from_pad = body_from_camera * pose.rotation_camera_from_pad;
   result.pad_in_body = Eigen::Quaterniond(body_from_pad).normalized();
   result.pad_yaw_body_rad = std::atan2(body_from_pad(1, 0), body_from_pad(0, 0));
-  previous_ = pose;
   track(pose, size);
+  if (ambiguous) {
+    // The pad is there and the landing point is good on either branch
+    // (filled in for the log), but the orientation is a coin toss: not ok,
+    // and no seed for the next frame.
+    ++counters_.ambiguous;
+    previous_.reset();
+    return result;
+  }
+  ++counters_.ok;
+  previous_ = pose;
   return result;
 }
 

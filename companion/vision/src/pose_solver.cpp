@@ -18,6 +18,22 @@ const char* to_string(PoseStatus status) {
       return "solver_failed";
     case PoseStatus::kRmsTooHigh:
       return "rms_too_high";
+    case PoseStatus::kAmbiguous:
+      return "ambiguous";
+  }
+  return "?";
+}
+
+const char* to_string(BranchChoice choice) {
+  switch (choice) {
+    case BranchChoice::kReprojection:
+      return "reprojection";
+    case BranchChoice::kAttitude:
+      return "attitude";
+    case BranchChoice::kPrevious:
+      return "previous";
+    case BranchChoice::kUndecided:
+      return "undecided";
   }
   return "?";
 }
@@ -26,8 +42,8 @@ const char* to_string(PoseSeed seed) {
   switch (seed) {
     case PoseSeed::kIppeAll:
       return "ippe_all";
-    case PoseSeed::kIppeLargestTag:
-      return "ippe_largest_tag";
+    case PoseSeed::kIppeTag:
+      return "ippe_tag";
     case PoseSeed::kPrevious:
       return "previous";
   }
@@ -35,6 +51,9 @@ const char* to_string(PoseSeed seed) {
 }
 
 namespace {
+
+// Refined candidates closer than this (rotation angle) are one minimum.
+constexpr double kSameBranchRad = 0.02;
 
 struct Candidate {
   cv::Vec3d rvec, tvec;
@@ -121,8 +140,90 @@ void refine_with_normal_prior(const std::vector<cv::Point3d>& obj,
   tvec = cv::Vec3d(x(3), x(4), x(5));
 }
 
+// Standard deviation (rad) of the pad normal's direction at (rvec, tvec)
+// for image noise sigma_norm (normalised units) on every coordinate:
+// Cov = sigma^2 (J^T J)^-1 over the 6 pose parameters, propagated to the
+// normal n = R e_z (numeric Jacobians).
+double normal_sigma_rad(const std::vector<cv::Point3d>& obj, const cv::Vec3d& rvec,
+                        const cv::Vec3d& tvec, double sigma_norm) {
+  const int n_res = 2 * static_cast<int>(obj.size());
+  auto project = [&](const Eigen::Matrix<double, 6, 1>& x, Eigen::VectorXd& r) {
+    cv::Matx33d rot;
+    cv::Rodrigues(cv::Vec3d(x(0), x(1), x(2)), rot);
+    r.resize(n_res);
+    for (std::size_t i = 0; i < obj.size(); ++i) {
+      const cv::Vec3d p =
+          rot * cv::Vec3d(obj[i].x, obj[i].y, obj[i].z) + cv::Vec3d(x(3), x(4), x(5));
+      r(2 * i) = p[0] / p[2];
+      r(2 * i + 1) = p[1] / p[2];
+    }
+  };
+  auto normal = [](const Eigen::Matrix<double, 6, 1>& x) {
+    cv::Matx33d rot;
+    cv::Rodrigues(cv::Vec3d(x(0), x(1), x(2)), rot);
+    return Eigen::Vector3d(rot(0, 2), rot(1, 2), rot(2, 2));
+  };
+  Eigen::Matrix<double, 6, 1> x;
+  x << rvec[0], rvec[1], rvec[2], tvec[0], tvec[1], tvec[2];
+  Eigen::VectorXd r0, r1;
+  project(x, r0);
+  Eigen::MatrixXd jac(n_res, 6);
+  Eigen::Matrix<double, 3, 6> jn;
+  const Eigen::Vector3d n0 = normal(x);
+  for (int k = 0; k < 6; ++k) {
+    Eigen::Matrix<double, 6, 1> xk = x;
+    const double step = k < 3 ? 1e-6 : 1e-6 * std::max(1.0, std::abs(x(5)));
+    xk(k) += step;
+    project(xk, r1);
+    jac.col(k) = (r1 - r0) / step;
+    jn.col(k) = (normal(xk) - n0) / step;
+  }
+  const Eigen::Matrix<double, 6, 6> info = jac.transpose() * jac;
+  const Eigen::Matrix<double, 6, 6> cov =
+      sigma_norm * sigma_norm * info.completeOrthogonalDecomposition().pseudoInverse();
+  const double var = (jn * cov * jn.transpose()).trace();
+  return var > 0.0 ? std::sqrt(var) : 0.0;
+}
+
 double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
+// Both IPPE_SQUARE solutions of one tag, as pad poses.
+void add_square_seeds(const TagDetection& d, const PadTag& tag, const Calibration& calib,
+                      std::vector<Candidate>& out) {
+  // IPPE_SQUARE wants the corners of a square of side s centred at the
+  // origin in the order (-s/2, s/2), (s/2, s/2), (s/2, -s/2), (-s/2, -s/2):
+  // in the tag's bitmap coordinates (u, v) that is libapriltag's p[0..3].
+  const double h = tag.side_m / 2.0;
+  const std::vector<cv::Point3d> square{{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+  std::vector<cv::Point2d> square_px(d.corners_px.begin(), d.corners_px.end());
+  std::vector<cv::Point2d> square_img;
+  cv::undistortPoints(square_px, square_img, cv::Mat(calib.camera_matrix()),
+                      calib.distortion_mat());
+  std::vector<cv::Mat> rvecs, tvecs;
+  cv::solvePnPGeneric(square, square_img, cv::Matx33d::eye(), cv::noArray(), rvecs, tvecs, false,
+                      cv::SOLVEPNP_IPPE_SQUARE);
+  // Square frame (u, v, w) to pad frame: P_pad = c + Rz(yaw) (-v, u, 0)
+  // with w along pad z, so pad_from_square = [Rz(yaw) * S, c] where
+  // S maps u -> pad y, v -> -pad x, w -> pad z.
+  Eigen::Matrix3d s;
+  s << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  const Eigen::Matrix3d pad_r_square =
+      Eigen::AngleAxisd(tag.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * s;
+  const Eigen::Vector3d pad_t_square(tag.centre_pad_m.x(), tag.centre_pad_m.y(), 0.0);
+  for (std::size_t i = 0; i < rvecs.size(); ++i) {
+    const PadPose cam_square = to_pose(cv::Vec3d(rvecs[i]), cv::Vec3d(tvecs[i]));
+    // camera_from_pad = camera_from_square * square_from_pad.
+    PadPose cam_pad;
+    cam_pad.rotation_camera_from_pad =
+        cam_square.rotation_camera_from_pad * pad_r_square.transpose();
+    cam_pad.landing_point_camera_m =
+        cam_square.landing_point_camera_m - cam_pad.rotation_camera_from_pad * pad_t_square;
+    Candidate c{{}, {}, PoseSeed::kIppeTag};
+    from_pose(cam_pad, c.rvec, c.tvec);
+    out.push_back(c);
+  }
 }
 
 }  // namespace
@@ -133,9 +234,6 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
   PoseEstimate est;
   std::vector<cv::Point3d> obj;
   std::vector<cv::Point2d> img_px;
-  const TagDetection* largest = nullptr;
-  const PadTag* largest_tag = nullptr;
-  double largest_area = 0.0;
   for (const auto& d : detections) {
     const PadTag* tag = pad.find(d.id);
     if (!tag) continue;
@@ -149,17 +247,9 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
       obj.emplace_back(tag->centre_pad_m.x(), tag->centre_pad_m.y(), 0.0);
       img_px.push_back(d.centre_px);
     }
-    const double area =
-        std::abs((d.corners_px[2] - d.corners_px[0]).cross(d.corners_px[3] - d.corners_px[1])) /
-        2.0;
-    if (area > largest_area) {
-      largest_area = area;
-      largest = &d;
-      largest_tag = tag;
-    }
   }
   est.point_count = static_cast<int>(obj.size());
-  if (!largest) return est;  // kNoPadTags
+  if (est.tag_ids.empty()) return est;  // kNoPadTags
 
   std::vector<cv::Point2d> img;
   cv::undistortPoints(img_px, img, cv::Mat(calib.camera_matrix()), calib.distortion_mat());
@@ -174,39 +264,12 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
         candidates.push_back({cv::Vec3d(rvecs[i]), cv::Vec3d(tvecs[i]), PoseSeed::kIppeAll});
       }
     }
-    // IPPE_SQUARE wants the corners of a square of side s centred at the
-    // origin in the order (-s/2, s/2), (s/2, s/2), (s/2, -s/2), (-s/2, -s/2):
-    // in the tag's bitmap coordinates (u, v) that is libapriltag's p[0..3].
-    const double h = largest_tag->side_m / 2.0;
-    const std::vector<cv::Point3d> square{{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
-    std::vector<cv::Point2d> square_px(largest->corners_px.begin(), largest->corners_px.end());
-    std::vector<cv::Point2d> square_img;
-    cv::undistortPoints(square_px, square_img, cv::Mat(calib.camera_matrix()),
-                        calib.distortion_mat());
-    rvecs.clear();
-    tvecs.clear();
-    cv::solvePnPGeneric(square, square_img, cv::Matx33d::eye(), cv::noArray(), rvecs, tvecs, false,
-                        cv::SOLVEPNP_IPPE_SQUARE);
-    // Square frame (u, v, w) to pad frame: P_pad = c + Rz(yaw) (-v, u, 0)
-    // with w along pad z, so pad_from_square = [Rz(yaw) * S, c] where
-    // S maps u -> pad y, v -> -pad x, w -> pad z.
-    Eigen::Matrix3d s;
-    s << 0, -1, 0, 1, 0, 0, 0, 0, 1;
-    const Eigen::Matrix3d pad_r_square =
-        Eigen::AngleAxisd(largest_tag->yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * s;
-    const Eigen::Vector3d pad_t_square(largest_tag->centre_pad_m.x(), largest_tag->centre_pad_m.y(),
-                                       0.0);
-    for (std::size_t i = 0; i < rvecs.size(); ++i) {
-      const PadPose cam_square = to_pose(cv::Vec3d(rvecs[i]), cv::Vec3d(tvecs[i]));
-      // camera_from_pad = camera_from_square * square_from_pad.
-      PadPose cam_pad;
-      cam_pad.rotation_camera_from_pad =
-          cam_square.rotation_camera_from_pad * pad_r_square.transpose();
-      cam_pad.landing_point_camera_m =
-          cam_square.landing_point_camera_m - cam_pad.rotation_camera_from_pad * pad_t_square;
-      Candidate c{{}, {}, PoseSeed::kIppeLargestTag};
-      from_pose(cam_pad, c.rvec, c.tvec);
-      candidates.push_back(c);
+    // IPPE_SQUARE of every tag: each tag alone has its own pair of mirror
+    // solutions; refined over all tags' points, the wrong ones are
+    // rejected by the other tags' corners.
+    for (const auto& d : detections) {
+      const PadTag* tag = pad.find(d.id);
+      if (tag) add_square_seeds(d, *tag, calib, candidates);
     }
   } catch (const cv::Exception&) {
     // Degenerate point sets; the previous pose may still serve as a seed.
@@ -236,24 +299,76 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
     return est;
   }
 
-  // Ambiguity resolution among near-equal candidates.
+  // The planar ambiguity. The reprojection decides when the best pose on
+  // the other branch (a different local minimum) is worse by more than
+  // ambiguity_sigmas corner sigmas in total squared error; otherwise the
+  // attitude, else continuity with the previous pose, else nothing does.
   const double f_px = 0.5 * (calib.fx_px + calib.fy_px);
-  const double tol = config.ambiguity_rms_px / f_px;
-  const Candidate* chosen = nullptr;
-  double chosen_score = 1e300;
+  const Candidate* best = &candidates.front();
   for (const auto& c : candidates) {
-    if (c.rms_norm > best_rms + tol) continue;
-    const PadPose p = to_pose(c.rvec, c.tvec);
-    double score = c.rms_norm;
-    if (hints.pad_normal_camera) {
-      score = std::acos(
-          std::clamp(p.rotation_camera_from_pad.col(2).dot(*hints.pad_normal_camera), -1.0, 1.0));
-    } else if (hints.previous) {
-      score = rotation_angle(p.rotation_camera_from_pad, hints.previous->rotation_camera_from_pad);
+    if (c.rms_norm < best->rms_norm) best = &c;
+  }
+  const PadPose best_pose = to_pose(best->rvec, best->tvec);
+  double other_rms = -1.0;  // normalised
+  for (const auto& c : candidates) {
+    if (rotation_angle(to_pose(c.rvec, c.tvec).rotation_camera_from_pad,
+                       best_pose.rotation_camera_from_pad) > kSameBranchRad &&
+        (other_rms < 0.0 || c.rms_norm < other_rms)) {
+      other_rms = c.rms_norm;
     }
-    if (score < chosen_score) {
-      chosen_score = score;
-      chosen = &c;
+  }
+  const double n_pts = static_cast<double>(obj.size());
+  const double gap_px2 =
+      other_rms < 0.0 ? 1e300 : n_pts * f_px * f_px * (other_rms * other_rms - best_rms * best_rms);
+  // Corner noise for the decision: the fit's own residual (corrected for
+  // the 6 fitted parameters), not below the floor.
+  const double dof = std::max(1.0, 2.0 * n_pts - 6.0);
+  const double sigma_px =
+      std::max(config.branch_sigma_floor_px, best_rms * f_px * std::sqrt(2.0 * n_pts / dof));
+  const double decisive_px2 = std::pow(config.ambiguity_sigmas * sigma_px, 2);
+  est.branch_gap_px2 = gap_px2 < 1e299 ? gap_px2 : -1.0;
+  // One minimum only: it decides when its normal is known well enough that
+  // an error of ambiguity_sigmas sigmas can neither reach halfway to the
+  // mirror pose (the mirror of the normal about the line of sight to the
+  // points' centroid) nor exceed flip_tolerance_rad.
+  est.normal_sigma_rad = normal_sigma_rad(obj, best->rvec, best->tvec, sigma_px / f_px);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : obj)
+    centroid += best_pose.rotation_camera_from_pad * Eigen::Vector3d(p.x, p.y, p.z);
+  centroid = centroid / n_pts + best_pose.landing_point_camera_m;
+  est.mirror_half_angle_rad = std::acos(std::clamp(
+      std::abs(best_pose.rotation_camera_from_pad.col(2).dot(centroid.normalized())), 0.0, 1.0));
+  const bool data_decides = other_rms < 0.0
+                                ? config.ambiguity_sigmas * est.normal_sigma_rad <=
+                                      std::max(est.mirror_half_angle_rad, config.flip_tolerance_rad)
+                                : gap_px2 > decisive_px2;
+
+  const double tol = config.ambiguity_rms_px / f_px;
+  const Candidate* chosen = best;
+  if (hints.pad_normal_camera) {
+    est.choice = BranchChoice::kAttitude;
+  } else if (data_decides) {
+    est.choice = BranchChoice::kReprojection;
+  } else if (hints.previous) {
+    est.choice = BranchChoice::kPrevious;
+  } else {
+    est.choice = BranchChoice::kUndecided;
+  }
+  if (est.choice == BranchChoice::kAttitude || est.choice == BranchChoice::kPrevious) {
+    double chosen_score = 1e300;
+    for (const auto& c : candidates) {
+      if (c.rms_norm > best_rms + tol) continue;
+      const PadPose p = to_pose(c.rvec, c.tvec);
+      const double score =
+          est.choice == BranchChoice::kAttitude
+              ? std::acos(std::clamp(
+                    p.rotation_camera_from_pad.col(2).dot(*hints.pad_normal_camera), -1.0, 1.0))
+              : rotation_angle(p.rotation_camera_from_pad,
+                               hints.previous->rotation_camera_from_pad);
+      if (score < chosen_score) {
+        chosen_score = score;
+        chosen = &c;
+      }
     }
   }
   est.seed = chosen->seed;
@@ -267,7 +382,8 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
   // The other branch: the best candidate whose normal differs noticeably.
   for (const auto& c : candidates) {
     const PadPose p = to_pose(c.rvec, c.tvec);
-    if (rotation_angle(p.rotation_camera_from_pad, est.pose.rotation_camera_from_pad) > 0.02) {
+    if (rotation_angle(p.rotation_camera_from_pad, est.pose.rotation_camera_from_pad) >
+        kSameBranchRad) {
       const double r = c.rms_norm * f_px;
       if (est.alternative_rms_px < 0.0 || r < est.alternative_rms_px) est.alternative_rms_px = r;
     }
@@ -282,7 +398,13 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
     sum += d.dot(d);
   }
   est.rms_px = std::sqrt(sum / static_cast<double>(obj.size()));
-  est.status = est.rms_px <= config.max_rms_px ? PoseStatus::kOk : PoseStatus::kRmsTooHigh;
+  if (!(est.rms_px <= config.max_rms_px)) {
+    est.status = PoseStatus::kRmsTooHigh;
+  } else if (est.choice == BranchChoice::kUndecided) {
+    est.status = PoseStatus::kAmbiguous;
+  } else {
+    est.status = PoseStatus::kOk;
+  }
   return est;
 }
 

@@ -52,13 +52,13 @@ int main(int argc, char** argv) {
                                     3.0, 4.0, 5.0, 6.0, 8.0,  10.0, 12.0};
   std::printf("# %d frames per height, tilt <= 25 deg, random yaw, attitude hint (0.5 deg noise)\n",
               per_height);
-  std::printf("%8s %8s %6s %7s %9s %9s %8s %9s\n", "height_m", "dist_m", "pose%", "tags", "mean_cm",
-              "p95_cm", "p95_%d", "rmse_cm");
+  std::printf("%8s %8s %6s %7s %9s %9s %8s %9s %9s\n", "height_m", "dist_m", "pose%", "tags",
+              "mean_cm", "p95_cm", "p95_%d", "rmse_cm", "range_%d");
   std::vector<double> all_rel;
   double rmse_14 = 0.0;
   for (double h : heights) {
     std::vector<double> err, rel;
-    double dist_sum = 0.0, tags = 0.0, sum2 = 0.0;
+    double dist_sum = 0.0, tags = 0.0, sum2 = 0.0, range_rel = 0.0;
     int ok = 0;
     for (int i = 0; i < per_height; ++i) {
       const auto v = testing::make_view(s.pad, s.calib, s.mount, h, 25.0 * M_PI / 180, rng);
@@ -73,6 +73,10 @@ int main(int argc, char** argv) {
       tags += static_cast<double>(r.estimate.tag_ids.size());
       const double e = (r.landing_point_camera_m - v.landing_point_camera_m).norm();
       err.push_back(e);
+      // Signed error along the line of sight (+: too far), relative.
+      range_rel += (r.landing_point_camera_m - v.landing_point_camera_m)
+                       .dot(v.landing_point_camera_m.normalized()) /
+                   dist;
       rel.push_back(e / dist);
       all_rel.push_back(e / dist);
       sum2 += e * e;
@@ -83,9 +87,9 @@ int main(int argc, char** argv) {
     for (double e : err)
       mean += e;
     mean = ok ? mean / ok : 0.0;
-    std::printf("%8.2f %8.3f %6.1f %7.2f %9.3f %9.3f %8.3f %9.3f\n", h, dist_sum / per_height,
+    std::printf("%8.2f %8.3f %6.1f %7.2f %9.3f %9.3f %8.3f %9.3f %9.3f\n", h, dist_sum / per_height,
                 100.0 * ok / per_height, ok ? tags / ok : 0.0, 100 * mean, 100 * pct(err, 0.95),
-                100 * pct(rel, 0.95), 100 * rmse);
+                100 * pct(rel, 0.95), 100 * rmse, ok ? 100 * range_rel / ok : 0.0);
   }
   std::printf("# all heights: p95 error = %.3f %% of distance; RMSE at 1.4 m = %.3f cm\n",
               100 * pct(all_rel, 0.95), 100 * rmse_14);
@@ -105,10 +109,15 @@ int main(int argc, char** argv) {
   std::printf("# 22.4 cm tag detected at 12 m (tilt <= 25 deg): %d / %d frames\n", seen,
               far_frames);
 
-  // Flips over near-fronto-parallel views (tilt <= 3 deg), 1..12 m.
+  // Flips over near-fronto-parallel views (tilt <= 3 deg), 1..12 m, each
+  // frame with a fresh pipeline. A flip: the pad normal is nearer the
+  // mirror of the truth about the line of sight than the truth, and more
+  // than 1 deg off. Ambiguous frames (branch undecided: no attitude, a
+  // lone far tag) are not sent; how many of them would have flipped is
+  // printed too.
   for (int hint = 0; hint < 2; ++hint) {
-    int flips = 0, ok = 0, n = 0;
-    double worst = 0.0;
+    int flips = 0, ok = 0, ambiguous = 0, ambiguous_flipped = 0, n = 0;
+    double worst = 0.0, max_decided_h = 0.0, min_ambiguous_h = 1e9;
     for (int i = 0; i < 100; ++i, ++n) {
       const double h = 1.0 + 11.0 * i / 99.0;
       const auto v = testing::make_view(s.pad, s.calib, s.mount, h, 3.0 * M_PI / 180, rng);
@@ -118,21 +127,41 @@ int main(int argc, char** argv) {
       std::optional<Eigen::Quaterniond> att;
       if (hint) att = noisy(v.world_from_body.linear(), rng, 0.5 * M_PI / 180);
       const auto r = p->process(f, 0, att);
-      if (!r.ok()) continue;
-      ++ok;
+      const bool amb = r.status == companion::FrameStatus::kAmbiguous;
+      if (!r.ok() && !amb) continue;
       const Eigen::Vector3d nt = v.rotation_camera_from_pad.col(2);
       const Eigen::Vector3d los = v.landing_point_camera_m.normalized();
       const Eigen::Vector3d mirror = 2.0 * nt.dot(los) * los - nt;
       const Eigen::Vector3d ne = r.estimate.pose.rotation_camera_from_pad.col(2);
       const double to_truth = std::acos(std::clamp(ne.dot(nt), -1.0, 1.0));
       const double to_mirror = std::acos(std::clamp(ne.dot(mirror), -1.0, 1.0));
-      flips += to_mirror < to_truth && to_truth > M_PI / 180;
+      const bool flipped = to_mirror < to_truth && to_truth > M_PI / 180;
+      if (amb) {
+        ++ambiguous;
+        ambiguous_flipped += flipped;
+        min_ambiguous_h = std::min(min_ambiguous_h, h);
+        continue;
+      }
+      ++ok;
+      flips += flipped;
+      if (std::getenv("PERCH_DEBUG_FLIPS") && flipped) {
+        std::printf("flip h %.2f choice %s gap %.3f px2 tags %zu rms %.3f alt %.3f err %.2f deg\n", h,
+                    companion::to_string(r.estimate.choice), r.estimate.branch_gap_px2,
+                    r.estimate.tag_ids.size(), r.estimate.rms_px, r.estimate.alternative_rms_px,
+                    to_truth * 180 / M_PI);
+      }
       worst = std::max(worst, to_truth * 180 / M_PI);
+      max_decided_h = std::max(max_decided_h, h);
     }
     std::printf(
-        "# near-fronto-parallel 1-12 m, %s: %d flips in %d poses (%d frames), worst pad "
-        "normal error %.2f deg\n",
-        hint ? "with attitude" : "no hints", flips, ok, n, worst);
+        "# near-fronto-parallel 1-12 m, %s: %d flips in %d sent poses (%d frames), worst pad "
+        "normal error %.2f deg; %d ambiguous, not sent (%d of them on the wrong branch)",
+        hint ? "with attitude" : "no attitude", flips, ok, n, worst, ambiguous, ambiguous_flipped);
+    if (ambiguous) {
+      std::printf("; highest decided %.2f m, lowest ambiguous %.2f m", max_decided_h,
+                  min_ambiguous_h);
+    }
+    std::printf("\n");
   }
   return 0;
 }

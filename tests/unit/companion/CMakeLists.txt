@@ -11,3 +11,5 @@ add_dependencies(companion_apps_test perch-companion perch-pad)
 perch_add_gtest(companion_run_test SOURCES run_test.cpp
                 LIBS perch::companion_camera perch::render perch::mavlink)
 add_dependencies(companion_run_test perch-companion)
+perch_add_gtest(companion_corner_test SOURCES corner_test.cpp
+                LIBS perch::companion_vision perch::render)

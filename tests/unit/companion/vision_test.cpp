@@ -143,6 +143,7 @@ TEST(Pipeline, LargestTagDetectedAtTwelveMetres) {
 // coincide).
 struct FlipStats {
   int ok = 0;
+  int ambiguous = 0;  // flagged, not ok: the branch was undecided
   int flips = 0;
   double worst_normal_deg = 0.0;
 };
@@ -165,6 +166,7 @@ FlipStats fronto_parallel_sweep(double h0, double h1, bool attitude_hint, uint64
                                Eigen::AngleAxisd(e.norm(), e.normalized()).toRotationMatrix());
     }
     const FrameResult r = pipeline.process(frame, 0, att);
+    if (r.status == FrameStatus::kAmbiguous) ++s.ambiguous;
     if (!r.ok()) continue;
     ++s.ok;
     const Eigen::Vector3d n = view.rotation_camera_from_pad.col(2);
@@ -179,13 +181,17 @@ FlipStats fronto_parallel_sweep(double h0, double h1, bool attitude_hint, uint64
   return s;
 }
 
-// Without any hint, from 1 to 2.5 m (three tags seen). Higher, tilt noise
-// of the lone big tag reaches the branch separation (bench_vision_accuracy
-// prints the counts); flight supplies the attitude, as below.
+// Without any hint, 1 to 12 m: no pose that is reported ok is flipped. Low
+// down the tags' spread decides the branch; higher up a lone tag's tilt is
+// unobservable, and those frames are flagged ambiguous instead of sent.
 TEST(Pipeline, NoFlipsNearFrontoParallelWithoutHints) {
-  const FlipStats s = fronto_parallel_sweep(1.0, 2.5, false, 8);
-  EXPECT_GE(s.ok, 23);
-  EXPECT_EQ(s.flips, 0) << "worst normal error " << s.worst_normal_deg << " deg";
+  const FlipStats near = fronto_parallel_sweep(1.0, 2.0, false, 8);
+  EXPECT_GE(near.ok, 20) << near.ambiguous << " ambiguous";
+  EXPECT_EQ(near.flips, 0) << "worst normal error " << near.worst_normal_deg << " deg";
+  const FlipStats all = fronto_parallel_sweep(1.0, 12.0, false, 8);
+  EXPECT_EQ(all.flips, 0) << "worst normal error " << all.worst_normal_deg << " deg";
+  EXPECT_EQ(all.ok + all.ambiguous, 24);
+  EXPECT_GT(all.ambiguous, 0);
 }
 
 // With the vehicle attitude (0.5 deg noise), as in flight, up to 12 m where
@@ -203,10 +209,11 @@ TEST(Pipeline, TracksRegionAndReportsFailuresAsValues) {
   const auto view = testing::make_view(fx().pad, fx().calib, fx().mount, 3.0, 0.1, rng);
   const cv::Mat frame = fx().renderer.render(testing::pad_scene(fx().pad), view.world_from_camera,
                                              render::Imaging{}, 1);
-  const FrameResult first = pipeline.process(frame, 100, std::nullopt);
+  const Eigen::Quaterniond att(view.world_from_body.linear());
+  const FrameResult first = pipeline.process(frame, 100, att);
   ASSERT_TRUE(first.ok());
   EXPECT_FALSE(first.plan.tracking);
-  const FrameResult second = pipeline.process(frame, 200, std::nullopt);
+  const FrameResult second = pipeline.process(frame, 200, att);
   ASSERT_TRUE(second.ok());
   EXPECT_TRUE(second.plan.tracking);
   EXPECT_LT(second.plan.roi.area(), frame.cols * frame.rows / 2);

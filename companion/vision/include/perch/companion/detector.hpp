@@ -13,6 +13,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "perch/companion/corner_refiner.hpp"
 #include "perch/companion/expected.hpp"
 
 namespace perch::companion {
@@ -30,6 +31,8 @@ struct DetectorConfig {
   // Bit errors corrected. 0 (default): a tag is accepted only when its code
   // is exact, which makes false ids on textured ground all but impossible.
   int max_hamming = 0;
+  // Small tags' corners re-fitted against their bitmap (corner_refiner.hpp).
+  CornerRefineConfig corner_refine;
 };
 
 struct TagDetection {
@@ -38,6 +41,7 @@ struct TagDetection {
   double decision_margin = 0.0;
   std::array<cv::Point2d, 4> corners_px;
   cv::Point2d centre_px;
+  bool corners_refined = false;  // by refine_corners, else libapriltag's
 };
 
 class TagDetector {
@@ -58,6 +62,8 @@ class TagDetector {
 
   // Count of candidates dropped because their id is not the pad's.
   long rejected_foreign_ids() const { return rejected_foreign_; }
+  // Small tags whose corner refinement failed (libapriltag's corners kept).
+  long corner_refine_failures() const { return refine_failures_; }
 
   const DetectorConfig& config() const { return config_; }
 
@@ -67,7 +73,9 @@ class TagDetector {
   DetectorConfig config_;
   std::set<int> accepted_;
   std::unique_ptr<Impl> impl_;
+  void refine(const cv::Mat& gray, TagDetection& t);
   long rejected_foreign_ = 0;
+  long refine_failures_ = 0;
 };
 
 }  // namespace perch::companion

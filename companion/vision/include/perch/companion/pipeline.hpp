@@ -43,7 +43,7 @@ struct StageTimes {
   int64_t pose_us = 0;
 };
 
-enum class FrameStatus { kOk, kNoPadTags, kSolverFailed, kRmsTooHigh, kBadFrame };
+enum class FrameStatus { kOk, kNoPadTags, kSolverFailed, kRmsTooHigh, kAmbiguous, kBadFrame };
 const char* to_string(FrameStatus status);
 
 struct FrameResult {
@@ -67,6 +67,7 @@ struct PipelineCounters {
   long no_pad_tags = 0;
   long solver_failed = 0;
   long rms_too_high = 0;
+  long ambiguous = 0;
   long bad_frames = 0;
   long searches = 0;
 };

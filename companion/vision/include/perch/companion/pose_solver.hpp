@@ -8,14 +8,30 @@
 // solve minimises the normalised reprojection error (Levenberg-Marquardt,
 // cv::solvePnPRefineLM) from several seeds:
 //   * both IPPE solutions for all points (planar homography decomposition),
-//   * both IPPE_SQUARE solutions of the largest detected tag,
+//   * both IPPE_SQUARE solutions of every detected tag,
 //   * the previous frame's pose, when given.
 // A plane seen from afar has two poses with almost the same error (mirror
-// tilts about the line of sight). Among the refined candidates whose RMS is
-// within `ambiguity_rms_px` of the best, the choice is the one whose pad
-// normal is closest to the expected normal (from the vehicle attitude:
-// a level pad's z is gravity), else the one closest to the previous pose,
-// else the lowest RMS.
+// tilts about the line of sight). Refined, the seeds fall into one or two
+// minima ("branches"). The branch is decided, in this order:
+//   1. by the attitude hint: among candidates within `ambiguity_rms_px` of
+//      the best RMS, the one whose pad normal is closest to the expected
+//      normal (a level pad's z is gravity);
+//   2. by the reprojection: when the seeds fall into two minima, the other
+//      branch's total squared error over all points exceeds the best one's
+//      by more than (ambiguity_sigmas * sigma)^2; when they all fall into
+//      one, its pad normal's standard deviation sigma_n (from the
+//      Gauss-Newton covariance for corner noise sigma) satisfies
+//      ambiguity_sigmas * sigma_n <= max(theta, flip_tolerance_rad), theta
+//      being the angle between the normal and the line of sight (the mirror
+//      pose is 2 theta away). Several tags spread over the pad decide; a
+//      lone far tag, whose tilt moves its corners by hundredths of a pixel,
+//      does not. sigma is the best fit's residual RMS corrected for its 6
+//      parameters, not below branch_sigma_floor_px (the scatter of refined
+//      corners of small tags, corner_test.cpp);
+//   3. by continuity: the candidate closest to the previous pose (which was
+//      itself decided);
+//   4. not at all: status kAmbiguous, the lowest-RMS pose is returned for
+//      the log but must not be used (see vision/README.md).
 //
 // Far away the tilt of a small tag is barely observable (a 26 px tag at 7 m
 // moves its corners by 0.05 px for 7 deg of tilt), so with an attitude hint
@@ -42,16 +58,23 @@ namespace perch::companion {
 struct PoseConfig {
   double max_rms_px = 1.5;
   double ambiguity_rms_px = 0.5;
+  double ambiguity_sigmas = 3.0;
+  double branch_sigma_floor_px = 0.1;
+  double flip_tolerance_rad = 0.0175;  // a normal error below 1 deg is no flip
   bool use_centres = true;
   double corner_sigma_px = 0.3;           // assumed corner noise
   double normal_prior_sigma_rad = 0.035;  // ~2 deg; <= 0 disables the prior
 };
 
-enum class PoseStatus { kOk, kNoPadTags, kSolverFailed, kRmsTooHigh };
+enum class PoseStatus { kOk, kNoPadTags, kSolverFailed, kRmsTooHigh, kAmbiguous };
 const char* to_string(PoseStatus status);
 
-enum class PoseSeed { kIppeAll, kIppeLargestTag, kPrevious };
+enum class PoseSeed { kIppeAll, kIppeTag, kPrevious };
 const char* to_string(PoseSeed seed);
+
+// What decided the branch of the planar ambiguity (see above).
+enum class BranchChoice { kReprojection, kAttitude, kPrevious, kUndecided };
+const char* to_string(BranchChoice choice);
 
 struct PadPose {
   Eigen::Matrix3d rotation_camera_from_pad = Eigen::Matrix3d::Identity();
@@ -73,6 +96,12 @@ struct PoseEstimate {
   double alternative_rms_px = -1.0;
   PoseSeed seed = PoseSeed::kIppeAll;
   bool normal_prior_used = false;
+  BranchChoice choice = BranchChoice::kUndecided;
+  // Total squared reprojection error (px^2) of the other branch minus the
+  // best one's; negative when every seed fell into one minimum.
+  double branch_gap_px2 = -1.0;
+  double normal_sigma_rad = 0.0;       // of the best pose's pad normal
+  double mirror_half_angle_rad = 0.0;  // theta: normal to line of sight
   std::vector<int> tag_ids;
   int point_count = 0;
 };
