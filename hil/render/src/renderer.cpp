@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -21,9 +20,15 @@ struct TagTexture {
   float cos_yaw, sin_yaw;
   float half_outer;  // half of total_width modules
   float inv_module;  // modules per metre
+  float fine_depth;  // beyond this depth a module is under 2 px
   int total;
   cv::Mat bitmap;
 };
+
+// What a pixel centre sees, to find where supersampling is needed: only
+// where neighbouring centres see different classes (an edge between them),
+// or on tags too small for their modules to be resolved by centres alone.
+enum SampleClass : uint8_t { kSky, kGround, kPaper, kInk, kFine };
 
 struct Surface {
   Eigen::Matrix3f rt;   // surface_from_camera rotation (R^T)
@@ -57,7 +62,8 @@ inline bool hit(const Surface& s, const Eigen::Vector3f& r, float& t, float& qx,
   return true;
 }
 
-inline float tag_albedo(const std::vector<TagTexture>& tags, float x, float y, bool& on_tag) {
+inline float tag_albedo(const std::vector<TagTexture>& tags, float x, float y, float depth,
+                        uint8_t& cls) {
   for (const TagTexture& tt : tags) {
     const float dx = x - tt.cx;
     const float dy = y - tt.cy;
@@ -69,21 +75,29 @@ inline float tag_albedo(const std::vector<TagTexture>& tags, float x, float y, b
     const float col = (u + tt.half_outer) * tt.inv_module;
     const float row = (v + tt.half_outer) * tt.inv_module;
     if (col >= 0.0f && row >= 0.0f && col < tt.total && row < tt.total) {
-      on_tag = true;
-      return tt.bitmap.at<uint8_t>(static_cast<int>(row), static_cast<int>(col)) ? kPaperAlbedo
-                                                                                 : kInkAlbedo;
+      const bool paper = tt.bitmap.at<uint8_t>(static_cast<int>(row), static_cast<int>(col)) != 0;
+      cls = depth > tt.fine_depth ? kFine : paper ? kPaper : kInk;
+      return paper ? kPaperAlbedo : kInkAlbedo;
     }
   }
-  on_tag = false;
+  cls = kPaper;
   return kPaperAlbedo;
+}
+
+// SplitMix64 (Steele, Lea, Flood 2014): a fast, well-mixed 64-bit stream.
+inline uint64_t splitmix64(uint64_t& state) {
+  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
 }
 
 class ValueNoise {
  public:
   explicit ValueNoise(uint64_t seed) : table_(kNoiseSize * kNoiseSize) {
-    std::mt19937_64 gen(seed);
+    uint64_t state = seed;
     for (float& v : table_)
-      v = static_cast<float>(gen() >> 40) / static_cast<float>(1u << 24);
+      v = static_cast<float>(splitmix64(state) >> 40) / static_cast<float>(1u << 24);
   }
   // Bilinear interpolation of the lattice at (x, y) in cells, in [0, 1).
   float at(float x, float y) const {
@@ -134,6 +148,22 @@ Renderer::Renderer(companion::Calibration calib, RendererOptions options)
   }
   cv::undistortPoints(centres, centre_rays_, k, calib_.distortion_mat(), cv::noArray(),
                       cv::noArray(), iterate);
+  // Ground nodes: every other pixel centre, one beyond the last pixel.
+  std::vector<cv::Point2f> nodes;
+  for (int j = 0; j <= calib_.height_px / 2; ++j) {
+    for (int i = 0; i <= calib_.width_px / 2; ++i)
+      nodes.emplace_back(2 * i, 2 * j);
+  }
+  cv::undistortPoints(nodes, ground_rays_, k, calib_.distortion_mat(), cv::noArray(), cv::noArray(),
+                      iterate);
+  // At least two frames' worth of draws, a power of two.
+  std::size_t n = 1;
+  while (n < 2 * centres.size())
+    n <<= 1;
+  gaussian_.resize(n);
+  cv::RNG rng(0x5eed);
+  cv::Mat draws(1, static_cast<int>(n), CV_32FC1, gaussian_.data());
+  rng.fill(draws, cv::RNG::NORMAL, 0.0, 1.0);
 }
 
 std::optional<Eigen::Vector2d> Renderer::project(const Eigen::Isometry3d& world_from_camera,
@@ -176,6 +206,7 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
       tt.total = pad.family.total_width;
       tt.half_outer = static_cast<float>(module * tt.total / 2.0);
       tt.inv_module = static_cast<float>(1.0 / module);
+      tt.fine_depth = static_cast<float>(calib_.fx_px * module / 2.0);
       tt.bitmap = *bitmap;
       b.tags.push_back(tt);
       for (const auto& c : companion::tag_corners_pad_m(tag, pad.outer_side_m(tag))) {
@@ -258,80 +289,154 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
 
   const int w = calib_.width_px;
   const int h = calib_.height_px;
-  cv::Mat radiance(h, w, CV_32FC1, cv::Scalar(0));
-  // Radiance along one ray; (sx, sy) is its sample position, for the
-  // boards' bounding boxes.
-  auto shade = [&](const cv::Point2f& ray, int sx, int sy) {
-    const Eigen::Vector3f r(ray.x, ray.y, 1.0f);
-    float albedo = 0.0f;  // nothing hit: sky, black
-    float best_t = 1e30f;
-    float gx = 0, gy = 0, gt = 0;
-    const bool on_ground = hit(ground, r, gt, gx, gy);
-    if (on_ground) {
-      best_t = gt * (1.0f + 1e-5f);
-      albedo = g_mean + g_contrast * (1.2f * (noise.at(gx * coarse, gy * coarse) - 0.5f) +
-                                      0.8f * (noise.at(gx * fine + 97.0f, gy * fine) - 0.5f));
-    }
+  cv::Mat radiance(h, w, CV_32FC1);
+  // The ground's texture where the ray r crosses its plane at (gx, gy).
+  auto ground_albedo = [&](float gx, float gy) {
+    return g_mean + g_contrast * (1.2f * (noise.at(gx * coarse, gy * coarse) - 0.5f) +
+                                  0.8f * (noise.at(gx * fine + 97.0f, gy * fine) - 0.5f));
+  };
+  // The shadow disc, applied to whatever is seen where the ray crosses the
+  // ground plane.
+  auto shadow_factor = [&](float gx, float gy) {
+    if (!has_shadow) return 1.0f;
+    const float dx = gx - sh_cx, dy = gy - sh_cy;
+    const float d = std::sqrt(dx * dx + dy * dy);
+    const float inside = std::clamp((sh_r - d) / sh_soft + 0.5f, 0.0f, 1.0f);
+    return 1.0f - inside * (1.0f - sh_f);
+  };
+  // The nearest board nearer than best_t along r, if any: its albedo and
+  // class. (sx, sy) is the ray's sample position, for the boards' boxes.
+  auto board_hit = [&](const Eigen::Vector3f& r, int sx, int sy, float best_t, float& albedo,
+                       uint8_t& cls) {
+    bool found = false;
     for (const Surface& b : boards) {
       if (sx < b.sx0 || sx > b.sx1 || sy < b.sy0 || sy > b.sy1) continue;
       float t, qx, qy;
       if (!hit(b, r, t, qx, qy) || t > best_t) continue;
       if (qx < b.xmin || qx > b.xmax || qy < b.ymin || qy > b.ymax) continue;
-      bool on_tag = false;
-      albedo = tag_albedo(b.tags, qx, qy, on_tag);
+      albedo = tag_albedo(b.tags, qx, qy, t, cls);
       best_t = t;
+      found = true;
     }
-    float light = 1.0f;
-    if (has_shadow && on_ground) {
-      const float d = std::hypot(gx - sh_cx, gy - sh_cy);
-      const float inside = std::clamp((sh_r - d) / sh_soft + 0.5f, 0.0f, 1.0f);
-      light = 1.0f - inside * (1.0f - sh_f);
+    return found;
+  };
+  // Radiance along one ray and the class of what it hits.
+  auto shade = [&](float rx, float ry, int sx, int sy, uint8_t& cls) {
+    const Eigen::Vector3f r(rx, ry, 1.0f);
+    float albedo = 0.0f;  // nothing hit: sky, black
+    cls = kSky;
+    float best_t = 1e30f;
+    float gx = 0, gy = 0, gt = 0;
+    const bool on_ground = hit(ground, r, gt, gx, gy);
+    if (on_ground) {
+      best_t = gt * (1.0f + 1e-5f);
+      albedo = ground_albedo(gx, gy);
+      cls = kGround;
     }
-    return albedo * light;
+    board_hit(r, sx, sy, best_t, albedo, cls);
+    return on_ground ? albedo * shadow_factor(gx, gy) : albedo;
   };
 
-  // Supersampling where boards (sharp tag edges) may be seen; one sample per
-  // pixel on the bare ground, whose texture is smooth at pixel scale.
-  const float inv_samples = 1.0f / static_cast<float>(s * s);
-  for (int py = 0; py < h; ++py) {
-    float* out = radiance.ptr<float>(py);
-    const int sy0 = py * s;
-    for (int px = 0; px < w; ++px) {
-      const int sx0 = px * s;
-      bool near_board = false;
-      for (const Surface& b : boards) {
-        near_board = near_board ||
-                     (sx0 + s - 1 >= b.sx0 && sx0 <= b.sx1 && sy0 + s - 1 >= b.sy0 && sy0 <= b.sy1);
-      }
-      if (!near_board || s == 1) {
-        out[px] =
-            shade(centre_rays_[static_cast<std::size_t>(py) * w + px], sx0 + s / 2, sy0 + s / 2);
-        continue;
-      }
-      float sum = 0.0f;
-      for (int j = 0; j < s; ++j) {
-        const cv::Point2f* ray_row = &rays_[static_cast<std::size_t>(sy0 + j) * sample_w_];
-        for (int i = 0; i < s; ++i)
-          sum += shade(ray_row[sx0 + i], sx0 + i, sy0 + j);
-      }
-      out[px] = sum * inv_samples;
-    }
-  }
-
-  // Exposure and vignetting: r = 1 at the image corners.
+  // Exposure and vignetting, 1 - k r^2 with r = 1 at the image corners.
   const float gain = static_cast<float>(imaging.exposure * 255.0);
   const float k_vig = static_cast<float>(imaging.vignetting);
   const float half_w = 0.5f * static_cast<float>(w);
   const float half_h = 0.5f * static_cast<float>(h);
   const float inv_r2 = 1.0f / (half_w * half_w + half_h * half_h);
-  for (int y = 0; y < h; ++y) {
-    float* row = radiance.ptr<float>(y);
-    const float dy = static_cast<float>(y) + 0.5f - half_h;
-    for (int x = 0; x < w; ++x) {
-      const float dx = static_cast<float>(x) + 0.5f - half_w;
-      row[x] *= gain * (1.0f - k_vig * (dx * dx + dy * dy) * inv_r2);
+  auto light = [&](int x, float dy2) {
+    const float dx = static_cast<float>(x) + 0.5f - half_w;
+    return gain * (1.0f - k_vig * (dx * dx + dy2) * inv_r2);
+  };
+
+  // Pass 1: one sample per pixel centre, and its class. The ground (value
+  // noise of cells >= 4 cm, a soft shadow) is smooth at pixel scale: it is
+  // shaded on every other pixel centre (ground_rays_) and interpolated
+  // bilinearly; boards are hit exactly at every centre inside their boxes.
+  const int gw = w / 2 + 1;
+  const int gh = h / 2 + 1;
+  cv::Mat ground_nodes(gh, gw, CV_32FC1);  // albedo x shadow, < 0: sky
+  for (int j = 0; j < gh; ++j) {
+    float* node = ground_nodes.ptr<float>(j);
+    const cv::Point2f* ray = &ground_rays_[static_cast<std::size_t>(j) * gw];
+    for (int i = 0; i < gw; ++i) {
+      float gx = 0.0f, gy = 0.0f, gt = 0.0f;
+      node[i] = hit(ground, Eigen::Vector3f(ray[i].x, ray[i].y, 1.0f), gt, gx, gy)
+                    ? ground_albedo(gx, gy) * shadow_factor(gx, gy)
+                    : -1.0f;
     }
   }
+  int bx0 = w, by0 = h, bx1 = -1, by1 = -1;  // union of the boards' boxes, px
+  for (const Surface& b : boards) {
+    bx0 = std::min(bx0, b.sx0 / s);
+    by0 = std::min(by0, b.sy0 / s);
+    bx1 = std::max(bx1, b.sx1 / s);
+    by1 = std::max(by1, b.sy1 / s);
+  }
+  cv::Mat classes(h, w, CV_8UC1);
+  for (int py = 0; py < h; ++py) {
+    float* out = radiance.ptr<float>(py);
+    uint8_t* cls = classes.ptr<uint8_t>(py);
+    const cv::Point2f* ray = &centre_rays_[static_cast<std::size_t>(py) * w];
+    const float dy = static_cast<float>(py) + 0.5f - half_h;
+    const float* n0 = ground_nodes.ptr<float>(py / 2);
+    const float* n1 = ground_nodes.ptr<float>(py / 2 + 1);
+    const float fy = (py & 1) ? 0.5f : 0.0f;
+    const int sy = py * s + s / 2;
+    const bool board_row = py >= by0 && py <= by1;
+    for (int px = 0; px < w; ++px) {
+      const int i = px / 2;
+      const float fx = (px & 1) ? 0.5f : 0.0f;
+      const float a = n0[i], b = n0[i + 1], c = n1[i], d = n1[i + 1];
+      float value;
+      uint8_t k = kGround;
+      if (a < 0.0f || b < 0.0f || c < 0.0f || d < 0.0f) {
+        value = shade(ray[px].x, ray[px].y, px * s + s / 2, sy, k);  // horizon
+      } else {
+        value = (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy;
+        if (board_row && px >= bx0 && px <= bx1) {
+          const Eigen::Vector3f r(ray[px].x, ray[px].y, 1.0f);
+          float gx = 0.0f, gy = 0.0f, gt = 0.0f;
+          hit(ground, r, gt, gx, gy);  // in front: the nodes around are ground
+          float albedo = 0.0f;
+          if (board_hit(r, px * s + s / 2, sy, gt * (1.0f + 1e-5f), albedo, k))
+            value = albedo * shadow_factor(gx, gy);
+        }
+      }
+      cls[px] = k;
+      out[px] = value * light(px, dy * dy);
+    }
+  }
+  // Pass 2: supersample inside the boards' boxes where the 3x3 neighbourhood
+  // of centres is not of one class (an edge passes) or a tag is too small.
+  if (s > 1 && !boards.empty()) {
+    const float inv_samples = 1.0f / static_cast<float>(s * s);
+    for (int py = by0; py <= by1; ++py) {
+      const uint8_t* up = classes.ptr<uint8_t>(std::max(py - 1, 0));
+      const uint8_t* mid = classes.ptr<uint8_t>(py);
+      const uint8_t* down = classes.ptr<uint8_t>(std::min(py + 1, h - 1));
+      float* out = radiance.ptr<float>(py);
+      const float dy = static_cast<float>(py) + 0.5f - half_h;
+      for (int px = bx0; px <= bx1; ++px) {
+        const int l = std::max(px - 1, 0), r = std::min(px + 1, w - 1);
+        const uint8_t c = mid[px];
+        const bool uniform = c != kFine && up[l] == c && up[px] == c && up[r] == c && mid[l] == c &&
+                             mid[r] == c && down[l] == c && down[px] == c && down[r] == c;
+        if (uniform) continue;
+        float sum = 0.0f;
+        uint8_t unused = 0;
+        for (int j = 0; j < s; ++j) {
+          const int sy = py * s + j;
+          const cv::Point2f* ray_row = &rays_[static_cast<std::size_t>(sy) * sample_w_];
+          for (int i = 0; i < s; ++i) {
+            const cv::Point2f& ray = ray_row[px * s + i];
+            sum += shade(ray.x, ray.y, px * s + i, sy, unused);
+          }
+        }
+        out[px] = sum * inv_samples * light(px, dy * dy);
+      }
+    }
+  }
+
   if (imaging.defocus_sigma_px > 0.0) {
     cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), imaging.defocus_sigma_px);
   }
@@ -346,14 +451,20 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     kernel /= cv::sum(kernel)[0];
     cv::filter2D(radiance, radiance, -1, kernel);
   }
-  if (imaging.noise_sigma_dn > 0.0) {
-    cv::Mat n(h, w, CV_32FC1);
-    cv::RNG rng(noise_seed);
-    rng.fill(n, cv::RNG::NORMAL, 0.0, imaging.noise_sigma_dn);
-    radiance += n;
+  // Sensor noise from the renderer's table of N(0, 1) draws, read from an
+  // offset given by the seed (a frame's pixels get distinct draws; frames
+  // with different seeds, different windows), then rounding and saturation.
+  cv::Mat frame(h, w, CV_8UC1);
+  uint64_t state = noise_seed;
+  const std::size_t mask = gaussian_.size() - 1;
+  std::size_t k = static_cast<std::size_t>(splitmix64(state)) & mask;
+  const float sigma = static_cast<float>(imaging.noise_sigma_dn);
+  for (int y = 0; y < h; ++y) {
+    const float* in = radiance.ptr<float>(y);
+    uint8_t* out = frame.ptr<uint8_t>(y);
+    for (int x = 0; x < w; ++x, k = (k + 1) & mask)
+      out[x] = cv::saturate_cast<uint8_t>(in[x] + sigma * gaussian_[k]);
   }
-  cv::Mat frame;
-  radiance.convertTo(frame, CV_8UC1);  // rounds and saturates
   return frame;
 }
 

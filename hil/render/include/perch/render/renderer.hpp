@@ -7,22 +7,29 @@
 // surface, coordinates (x, y) as in the pad frame (perch/companion/pad.hpp).
 // A camera pose is world_from_camera with the OpenCV camera frame.
 //
-// Inverse mapping. For every sample of the image (supersample^2 per pixel)
-// the undistorted normalised ray r = (x_n, y_n, 1) is precomputed once per
+// Inverse mapping. For every sample of the image the undistorted normalised ray r = (x_n, y_n, 1) is precomputed once per
 // calibration (cv::undistortPoints inverts the plumb-bob model). A plane with
 // camera_from_surface = (R, o) is hit at depth t = (n.o) / (n.r), n = R e_z,
 // and its surface coordinates are q = t R^T r - R^T o: a plane homography
 // per sample, no ray casting of a scene. The nearest surface whose extent
-// contains q wins (pads over the ground at equal depth). Pads are only
-// tested inside their projected bounding box, and only pixels there are
-// supersampled (tag edges need it; the smooth ground texture does not).
+// contains q wins (pads over the ground at equal depth).
+//
+// Sampling. Pass 1 takes one sample per pixel centre: boards are hit
+// exactly inside their projected bounding boxes, the ground (smooth at
+// pixel scale) is shaded on every other pixel centre and interpolated
+// bilinearly. Pass 2 supersamples (supersample^2 per pixel) only the pixels
+// inside the boards' boxes whose 3x3 neighbourhood of centres does not see
+// one class (ground, paper, ink, sky: an edge passes), and every pixel of a
+// tag whose modules are under 2 px (centres alone would alias it).
 //
 // Radiometry. albedo (ink 0.06, paper 0.88, ground value noise 0.25..0.6)
 // x illumination (1, times the shadow factor inside the shadow disc on the
 // ground plane, times a radial vignetting 1 - k r^2) x exposure x 255, then
 // optional defocus (Gaussian) and linear motion blur, then Gaussian sensor
-// noise, then rounding and saturation to 8 bits. Deterministic: the ground
-// texture depends on ground.seed, the noise on the seed given to render().
+// noise (drawn from a table of N(0, 1) values made once per renderer, read
+// from an offset set by the seed), then rounding and saturation to 8 bits.
+// Deterministic: the ground texture depends on ground.seed, the noise on
+// the seed given to render().
 #pragma once
 
 #include <cstdint>
@@ -111,6 +118,8 @@ class Renderer {
   RendererOptions options_;
   std::vector<cv::Point2f> rays_;         // normalised (x, y) per sample, row major
   std::vector<cv::Point2f> centre_rays_;  // per pixel centre
+  std::vector<cv::Point2f> ground_rays_;  // every other pixel centre (ground nodes)
+  std::vector<float> gaussian_;           // N(0, 1) draws for the sensor noise
   int sample_w_ = 0;
   int sample_h_ = 0;
 };
