@@ -127,9 +127,12 @@ std::optional<RefinedCorners> refine_corners(const cv::Mat& gray, const TagTempl
           fb = score(b);
         }
       }
-      sigma = 0.5 * (lo + hi);
-      correlation = cv::findTransformECC(blurred(sigma), input, warp, cv::MOTION_HOMOGRAPHY, stop,
-                                         cv::noArray(), 1);
+      const double fitted = 0.5 * (lo + hi);
+      if (std::abs(fitted - sigma) > 0.05) {
+        correlation = cv::findTransformECC(blurred(fitted), input, warp, cv::MOTION_HOMOGRAPHY,
+                                           stop, cv::noArray(), 1);
+      }
+      sigma = fitted;
     }
   } catch (const cv::Exception&) {
     return std::nullopt;  // did not converge

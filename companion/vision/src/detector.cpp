@@ -1,5 +1,6 @@
 #include "perch/companion/detector.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 
@@ -112,12 +113,21 @@ void TagDetector::refine(const cv::Mat& gray, TagDetection& t) {
       (cv::norm(t.corners_px[0] - t.corners_px[1]) + cv::norm(t.corners_px[1] - t.corners_px[2]) +
        cv::norm(t.corners_px[2] - t.corners_px[3]) + cv::norm(t.corners_px[3] - t.corners_px[0]));
   if (!(side_px < rc.max_side_px)) return;
-  const auto r =
-      refine_corners(gray, impl_->tag_template(t.id, rc.template_px_per_module), t.corners_px, rc);
+  // The camera's blur changes slowly: start from the last fitted one and
+  // search near it.
+  CornerRefineConfig warm = rc;
+  if (psf_estimate_px_ > 0.0) {
+    warm.psf_sigma_px = psf_estimate_px_;
+    warm.psf_min_px = std::max(rc.psf_min_px, psf_estimate_px_ - 0.25);
+    warm.psf_max_px = std::min(rc.psf_max_px, psf_estimate_px_ + 0.25);
+  }
+  const auto r = refine_corners(gray, impl_->tag_template(t.id, rc.template_px_per_module),
+                                t.corners_px, warm);
   if (!r) {
     ++refine_failures_;
     return;
   }
+  psf_estimate_px_ = r->psf_sigma_px;
   t.corners_px = r->corners_px;
   t.centre_px = r->centre_px;
   t.corners_refined = true;

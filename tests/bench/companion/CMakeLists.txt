@@ -16,7 +16,7 @@ perch_target_warnings(bench_companion_vision)
 
 add_executable(bench_render bench_render.cpp)
 target_include_directories(bench_render PRIVATE ${PERCH_SOURCE_DIR}/tests/unit/companion)
-target_link_libraries(bench_render PRIVATE perch::render benchmark::benchmark)
+target_link_libraries(bench_render PRIVATE perch::render perch::companion_vision benchmark::benchmark)
 perch_target_warnings(bench_render)
 
 add_executable(bench_vision_accuracy vision_accuracy.cpp)

@@ -16,6 +16,7 @@ struct Descent {
   companion::CameraMount mount;
   std::vector<cv::Mat> frames;
   std::vector<Eigen::Quaterniond> attitudes;
+  std::vector<Eigen::Isometry3d> cameras;  // world_from_camera per frame
 };
 
 // 640x480 uses the committed calibration; other sizes a pinhole with the
@@ -49,9 +50,9 @@ inline Descent make_descent(int width, int height, int frames) {
     const Eigen::Vector3d cg(0.15 * h * std::sin(3.0 * a), 0.1 * h * std::cos(4.0 * a),
                              -h - d.mount.lever_arm_body_m.z());
     const Eigen::Isometry3d body = render::body_pose(cg, roll, pitch, yaw);
-    d.frames.push_back(renderer.render(testing::pad_scene(d.pad),
-                                       render::camera_pose(body, d.mount), render::Imaging{},
-                                       static_cast<uint64_t>(i)));
+    d.cameras.push_back(render::camera_pose(body, d.mount));
+    d.frames.push_back(renderer.render(testing::pad_scene(d.pad), d.cameras.back(),
+                                       render::Imaging{}, static_cast<uint64_t>(i)));
     d.attitudes.emplace_back(body.linear());
   }
   return d;

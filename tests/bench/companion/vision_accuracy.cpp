@@ -145,8 +145,8 @@ int main(int argc, char** argv) {
       ++ok;
       flips += flipped;
       if (std::getenv("PERCH_DEBUG_FLIPS") && flipped) {
-        std::printf("flip h %.2f choice %s gap %.3f px2 tags %zu rms %.3f alt %.3f err %.2f deg\n", h,
-                    companion::to_string(r.estimate.choice), r.estimate.branch_gap_px2,
+        std::printf("flip h %.2f choice %s gap %.3f px2 tags %zu rms %.3f alt %.3f err %.2f deg\n",
+                    h, companion::to_string(r.estimate.choice), r.estimate.branch_gap_px2,
                     r.estimate.tag_ids.size(), r.estimate.rms_px, r.estimate.alternative_rms_px,
                     to_truth * 180 / M_PI);
       }

@@ -38,10 +38,11 @@
 namespace perch::companion {
 
 struct CornerRefineConfig {
-  // Tags whose black-border side (px) is below this are refined; above it
-  // libapriltag's own refinement is already within 0.05 px. 0: never.
-  double max_side_px = 64.0;
-  int template_px_per_module = 8;
+  // Tags whose black-border side (px) is below this are refined; larger
+  // tags' libapriltag corners cost under 0.2 % of range (p95 at 3-6 m in
+  // bench_vision_accuracy). 0: never.
+  double max_side_px = 40.0;
+  int template_px_per_module = 4;
   // Blur of the camera (Gaussian sigma, image px, pixel integration
   // included): the first guess, refined per tag when fit_psf.
   double psf_sigma_px = 0.7;

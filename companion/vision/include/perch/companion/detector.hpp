@@ -64,6 +64,8 @@ class TagDetector {
   long rejected_foreign_ids() const { return rejected_foreign_; }
   // Small tags whose corner refinement failed (libapriltag's corners kept).
   long corner_refine_failures() const { return refine_failures_; }
+  // The camera blur (Gaussian sigma, px) last fitted by the refinement.
+  double psf_estimate_px() const { return psf_estimate_px_; }
 
   const DetectorConfig& config() const { return config_; }
 
@@ -76,6 +78,7 @@ class TagDetector {
   void refine(const cv::Mat& gray, TagDetection& t);
   long rejected_foreign_ = 0;
   long refine_failures_ = 0;
+  double psf_estimate_px_ = 0.0;  // last fitted blur; 0: none yet
 };
 
 }  // namespace perch::companion
