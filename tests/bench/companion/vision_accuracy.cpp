@@ -9,6 +9,8 @@
 // tracking history); the vehicle attitude is given with 0.5 deg noise, as
 // the flight controller would. Also: detection of the 22.4 cm tag at 12 m
 // and flips over near-fronto-parallel views with and without the attitude.
+// Environment: PERCH_NO_REFINE=1 turns the small tags' corner refinement off
+// (A/B); PERCH_ACCURACY_VERBOSE=1 prints every failed frame and flip.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -64,10 +66,16 @@ int main(int argc, char** argv) {
       const auto v = testing::make_view(s.pad, s.calib, s.mount, h, 25.0 * M_PI / 180, rng);
       const cv::Mat f = s.renderer.render(testing::pad_scene(s.pad), v.world_from_camera,
                                           render::Imaging{}, rng());
-      auto p = companion::Pipeline::create(s.calib, s.pad, s.mount, {});
+      companion::PipelineConfig cfg;
+      if (std::getenv("PERCH_NO_REFINE")) cfg.detector.corner_refine.max_side_px = 0.0;
+      auto p = companion::Pipeline::create(s.calib, s.pad, s.mount, cfg);
       const auto r = p->process(f, 0, noisy(v.world_from_body.linear(), rng, 0.5 * M_PI / 180));
       const double dist = v.landing_point_camera_m.norm();
       dist_sum += dist;
+      if (!r.ok() && std::getenv("PERCH_ACCURACY_VERBOSE")) {
+        std::printf("h %.2f: %s, %zu detections, rms %.3f px\n", h, companion::to_string(r.status),
+                    r.detections.size(), r.estimate.rms_px);
+      }
       if (!r.ok()) continue;
       ++ok;
       tags += static_cast<double>(r.estimate.tag_ids.size());
@@ -144,7 +152,7 @@ int main(int argc, char** argv) {
       }
       ++ok;
       flips += flipped;
-      if (std::getenv("PERCH_DEBUG_FLIPS") && flipped) {
+      if (std::getenv("PERCH_ACCURACY_VERBOSE") && flipped) {
         std::printf("flip h %.2f choice %s gap %.3f px2 tags %zu rms %.3f alt %.3f err %.2f deg\n",
                     h, companion::to_string(r.estimate.choice), r.estimate.branch_gap_px2,
                     r.estimate.tag_ids.size(), r.estimate.rms_px, r.estimate.alternative_rms_px,
