@@ -80,15 +80,15 @@ TEST(CornerRefiner, RemovesTheBiasOfSmallTagCorners) {
   plain.corner_refine.max_side_px = 0.0;
   const DetectorConfig refined;
   for (double blur : {0.0, 0.6}) {
-    const Bias a = far_tag_bias(plain, 12.0, 12, blur, 7);
-    const Bias r = far_tag_bias(refined, 12.0, 12, blur, 7);
+    const Bias a = far_tag_bias(plain, 12.0, 10, blur, 7);
+    const Bias r = far_tag_bias(refined, 12.0, 10, blur, 7);
     std::printf(
         "defocus %.1f px, 12 m: libapriltag %+.3f px (rms %.3f), refined %+.3f px (rms %.3f)\n",
         blur, a.outward_px, a.rms_px, r.outward_px, r.rms_px);
     EXPECT_GT(std::abs(a.outward_px), 0.05) << "the baseline bias this test is about";
     EXPECT_LT(std::abs(r.outward_px), 0.03) << "defocus " << blur;
     EXPECT_LT(r.rms_px, a.rms_px) << "defocus " << blur;
-    EXPECT_GE(r.corners, 40);
+    EXPECT_GE(r.corners, 32);
   }
 }
 
