@@ -90,6 +90,8 @@ TEST_F(Programs, MissionLogGivesTheLandingAndRegisteredPositions) {
                      << R"({"event": "registered", "location": 1, "pos_along_beam_m": 0.465})"
                         "\n"
                      << R"({"event": "landed", "location": "L2", "true_pos_along_beam_m": 0.93})"
+                        "\n"
+                     << R"({"type": "registration", "pad": "L3", "sensor_pad_m": [-0.02, 0, 0]})"
                         "\n";
   const fs::path out = dir_ / "beam";
   const ProgramRun r = run(bin("perch-hil-beam") + " --out " + out.string() +
@@ -100,13 +102,71 @@ TEST_F(Programs, MissionLogGivesTheLandingAndRegisteredPositions) {
   EXPECT_DOUBLE_EQ(truth["locations"][0]["true_pos_m"].get<double>(), 0.47);
   EXPECT_DOUBLE_EQ(truth["locations"][0]["registered_pos_m"].get<double>(), 0.465);
   EXPECT_DOUBLE_EQ(truth["locations"][1]["true_pos_m"].get<double>(), 0.93);
-  // Location 3 is not in the log: nominal (no landing error by default).
+  // Location 3 did not land in the log: nominal (no landing error by default); its
+  // registration is the companion's record, relative to the pad's landing point.
   EXPECT_DOUBLE_EQ(truth["locations"][2]["true_pos_m"].get<double>(), 3.0 * 1.825 / 4.0);
+  EXPECT_NEAR(truth["locations"][2]["registered_pos_m"].get<double>(), 3.0 * 1.825 / 4.0 - 0.02,
+              1e-12);
   const nlohmann::json reg = load_json(out / "registered_positions.json");
   EXPECT_DOUBLE_EQ(reg["positions"][0]["pos_along_beam_m"].get<double>(), 0.465);
   // Landed but not registered in the log: registration simulated around the logged landing
   // (1 cm sigma by default).
   EXPECT_NEAR(reg["positions"][1]["pos_along_beam_m"].get<double>(), 0.93, 0.05);
+}
+
+TEST_F(Programs, PerchModalTakesThePositionsFromTheMissionLog) {
+  const fs::path out = dir_ / "beam";
+  ProgramRun r = run(bin("perch-hil-beam") + " --out " + out.string() + " --duration-s 60", dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path log = dir_ / "mission.jsonl";
+  std::ofstream(log) << R"({"event": "landed", "location": 1, "true_pos_along_beam_m": 0.47})"
+                        "\n"
+                     << R"({"event": "registered", "location": 1, "pos_along_beam_m": 0.465})"
+                        "\n"
+                     << R"({"type": "registration", "location": "R1", "pad": "L2", )"
+                        R"("sensor_pad_m": [0.0175, 0.002, -0.05], "along_axis_m": 0.47})"
+                        "\n"
+                     << R"({"event": "landed", "location": "L3", "true_pos_along_beam_m": 1.35})"
+                        "\n";
+  const std::string records = (out / "setup1.csv").string() + " " + (out / "setup2.csv").string();
+  r = run(bin("perch-modal") + " " + records + " --no-plots --mission-log " + log.string() +
+              " --out " + (out / "m").string(),
+          dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json report = load_json(out / "m" / "modal.json");
+  nlohmann::json table = report["modes"][0]["table"];
+  ASSERT_EQ(table.size(), 3u);
+  EXPECT_DOUBLE_EQ(table[0]["pos_along_beam_m"].get<double>(), 0.465);
+  EXPECT_EQ(table[0]["position_source"], "mission log (registered)");
+  EXPECT_NEAR(table[1]["pos_along_beam_m"].get<double>(), 0.9125 + 0.0175, 1e-12);
+  // Location 3 was not registered: the record header's (nominal) position, with a warning.
+  EXPECT_EQ(table[2]["position_source"], "record header");
+  EXPECT_NE(report["warnings"].dump().find("location 3: not in the mission log (registered)"),
+            std::string::npos)
+      << report["warnings"].dump();
+
+  r = run(bin("perch-modal") + " " + records + " --no-plots --mission-positions landed " +
+              "--mission-log " + log.string() + " --out " + (out / "t").string(),
+          dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  table = load_json(out / "t" / "modal.json")["modes"][0]["table"];
+  EXPECT_DOUBLE_EQ(table[0]["pos_along_beam_m"].get<double>(), 0.47);
+  EXPECT_DOUBLE_EQ(table[2]["pos_along_beam_m"].get<double>(), 1.35);
+  EXPECT_EQ(table[2]["position_source"], "mission log (landed)");
+
+  r = run(bin("perch-modal") + " " + records + " --mission-log " + log.string() + " --positions " +
+              (out / "true_positions.json").string(),
+          dir_);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("give --positions or --mission-log, not both"), std::string::npos) << r.err;
+  const fs::path empty = dir_ / "empty.jsonl";
+  std::ofstream(empty) << R"({"event": "takeoff"})"
+                       << "\n";
+  r = run(bin("perch-modal") + " " + records + " --mission-log " + empty.string(), dir_);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(empty.string() + ": no \"registered\" position in the mission log"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST_F(Programs, BadArgumentsAndInputsAreNamed) {
