@@ -7,8 +7,9 @@
 // surface, coordinates (x, y) as in the pad frame (perch/companion/pad.hpp).
 // A camera pose is world_from_camera with the OpenCV camera frame.
 //
-// Inverse mapping. For every sample of the image the undistorted normalised ray r = (x_n, y_n, 1) is precomputed once per
-// calibration (cv::undistortPoints inverts the plumb-bob model). A plane with
+// Inverse mapping. For every sample of the image the undistorted normalised
+// ray r = (x_n, y_n, 1) is precomputed once per calibration
+// (cv::undistortPoints inverts the plumb-bob model). A plane with
 // camera_from_surface = (R, o) is hit at depth t = (n.o) / (n.r), n = R e_z,
 // and its surface coordinates are q = t R^T r - R^T o: a plane homography
 // per sample, no ray casting of a scene. The nearest surface whose extent
