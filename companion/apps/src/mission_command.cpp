@@ -20,7 +20,7 @@
 #include "perch/companion/capture_thread.hpp"
 #include "perch/companion/frame_source.hpp"
 #include "perch/companion/mission_companion.hpp"
-#include "perch/companion/serial_port.hpp"
+#include "serial_link.hpp"
 
 namespace perch::companion {
 
@@ -121,15 +121,6 @@ std::string status_line(const MissionCompanionHealth& h, const CaptureStats& cam
          (h.fc_alive ? "alive" : "silent") + " | dropped frames " + std::to_string(cam.overwritten);
 }
 
-// libserial reports some failures (a device that is not a tty) by throwing.
-Expected<SerialPort> open_serial(const std::string& device, int baud) {
-  try {
-    return SerialPort::open(device, baud);
-  } catch (const std::exception& e) {
-    return make_error("serial " + device + ": " + e.what());
-  }
-}
-
 }  // namespace
 
 int mission_command(int argc, char** argv) {
@@ -169,9 +160,9 @@ int mission_command(int argc, char** argv) {
     log("resuming at location " + std::to_string(*first + 1) + " of " +
         std::to_string(config->vehicle.config.locations.size()));
   }
-  auto port = open_serial(opt->serial, opt->baud);
-  if (!port) {
-    log(port.error());
+  auto serial = SerialLink::open(opt->serial, opt->baud, log);
+  if (!serial) {
+    log(serial.error());
     return 2;
   }
   auto source = open_source(opt->camera);
@@ -214,40 +205,13 @@ int mission_command(int argc, char** argv) {
     return 2;
   }
   MissionCompanion& companion = created.value();
-  std::optional<SerialPort> serial(std::move(port.value()));
   StdinLines stdin_lines;
-  int64_t next_open_us = 0;
   int64_t next_status_us = monotonic_us() + 5'000'000;
-
-  auto send = [&](const std::vector<uint8_t>& bytes) {
-    if (!serial || bytes.empty()) return;
-    if (auto w = serial->write(bytes); !w) {
-      log(w.error() + "; reopening");
-      serial.reset();
-    }
-  };
+  auto send = [&](const std::vector<uint8_t>& bytes) { serial->write(bytes); };
 
   while (!g_stop && !companion.finished()) {
-    int64_t now = monotonic_us();
-    if (!serial && now >= next_open_us) {
-      auto p = open_serial(opt->serial, opt->baud);
-      if (p) {
-        serial.emplace(std::move(p.value()));
-        log("serial " + opt->serial + " reopened");
-      } else {
-        log(p.error() + "; retrying in 1 s");
-        next_open_us = now + 1'000'000;
-      }
-    }
-    if (serial) {
-      auto in = serial->read_some(2);
-      if (in) {
-        companion.on_fc_bytes(in->data(), in->size(), monotonic_us());
-      } else {
-        log(in.error() + "; reopening");
-        serial.reset();
-      }
-    }
+    const std::vector<uint8_t> rx = serial->read(2, monotonic_us());
+    if (!rx.empty()) companion.on_fc_bytes(rx.data(), rx.size(), monotonic_us());
     for (const std::string& line : stdin_lines.poll_lines()) {
       if (line.rfind("event: ", 0) == 0) {
         companion.on_event(line.substr(7));
@@ -262,15 +226,14 @@ int mission_command(int argc, char** argv) {
     }
     if (!frame) frame = capture.take_newest(companion.wants_frame(monotonic_us()) ? 3 : 0);
     if (frame) {
-      now = monotonic_us();
-      send(companion.on_frame(frame->gray, frame->capture_time_us, now));
+      send(companion.on_frame(frame->gray, frame->capture_time_us, monotonic_us()));
       frame.reset();
     } else if (capture.stats().ended) {
       const CaptureStats st = capture.stats();
       log(st.last_error.empty() ? "camera stream ended" : st.last_error);
       break;
     }
-    now = monotonic_us();
+    const int64_t now = monotonic_us();
     send(companion.tick(now));
     for (const std::string& e : companion.take_events())
       std::cout << "event: " << e << std::endl;

@@ -1,6 +1,7 @@
 // perch-companion run: the live service. One loop: newest frame -> pose ->
 // LANDING_TARGET; between frames, serial bytes in, heartbeat/TIMESYNC out.
-// The serial port is reopened after errors; SIGINT/SIGTERM stop cleanly.
+// The serial port is reopened after errors (SerialLink); SIGINT/SIGTERM
+// stop cleanly.
 #include <csignal>
 #include <iostream>
 
@@ -8,7 +9,7 @@
 #include "perch/companion/capture_thread.hpp"
 #include "perch/companion/frame_source.hpp"
 #include "perch/companion/link_core.hpp"
-#include "perch/companion/serial_port.hpp"
+#include "serial_link.hpp"
 
 namespace perch::companion {
 
@@ -64,41 +65,14 @@ int run_command(int argc, char** argv) {
   LinkConfig link_cfg;
   link_cfg.landing_target.target_num = static_cast<uint8_t>(*target_num);
   LinkCore link(link_cfg);
-  std::optional<SerialPort> port;
-  int64_t next_open_us = 0;
+  SerialLink serial(args->get("serial"), static_cast<int>(*baud), log);
   int64_t next_status_us = monotonic_us() + 5000000;
   std::optional<Pipeline> pipeline;
-  const std::string device = args->get("serial");
-
-  auto send = [&](const std::vector<uint8_t>& bytes) {
-    if (!port || bytes.empty()) return;
-    if (auto w = port->write(bytes); !w) {
-      log(w.error() + "; reopening");
-      port.reset();
-    }
-  };
+  auto send = [&](const std::vector<uint8_t>& bytes) { serial.write(bytes); };
 
   while (!g_stop) {
-    const int64_t now = monotonic_us();
-    if (!port && now >= next_open_us) {
-      auto p = SerialPort::open(device, static_cast<int>(*baud));
-      if (p) {
-        port.emplace(std::move(p.value()));
-        log("serial " + device + " open");
-      } else {
-        log(p.error() + "; retrying in 1 s");
-        next_open_us = now + 1000000;
-      }
-    }
-    if (port) {
-      auto in = port->read_some(2);
-      if (in) {
-        link.on_bytes(in->data(), in->size(), monotonic_us());
-      } else {
-        log(in.error() + "; reopening");
-        port.reset();
-      }
-    }
+    const std::vector<uint8_t> rx = serial.read(2, monotonic_us());
+    if (!rx.empty()) link.on_bytes(rx.data(), rx.size(), monotonic_us());
     send(link.poll(monotonic_us()));
 
     auto frame = capture.take_newest(5);

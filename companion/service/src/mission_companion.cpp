@@ -148,13 +148,24 @@ std::vector<uint8_t> MissionCompanion::on_frame(const cv::Mat& gray, int64_t cap
     out = m.link.landing_target(r, pipeline.pad(), now_us);
     if (!out.empty()) ++m.counts.landing_targets;
   }
+  if (mission.state() == mission::State::kRegister && m.registrar.active()) {
+    // The camera pose cancels out of the registration; the attitude only
+    // hints the structure pads' normal (level pads: NED down).
+    std::optional<Eigen::Vector3d> normal_camera;
+    if (nav) {
+      normal_camera =
+          m.config.mount.rotation_body_from_camera.transpose() *
+          (nav->world_from_body.toRotationMatrix().transpose() * Eigen::Vector3d::UnitZ());
+    }
+    m.registrar.add_frame(gray, pipeline.calibration(), isometry(r.estimate.pose), normal_camera);
+  }
   if (!nav) {
     ++m.counts.poses_without_nav;
     return out;
   }
   const Eigen::Matrix3d world_from_body = nav->world_from_body.toRotationMatrix();
   const Eigen::Vector3d pad_ned =
-      nav->pos_ned_m + world_from_body * (config().mount.lever_arm_body_m + r.landing_point_body_m);
+      nav->pos_ned_m + world_from_body * (m.config.mount.lever_arm_body_m + r.landing_point_body_m);
   const Eigen::Matrix3d world_from_pad = world_from_body * r.pad_in_body.toRotationMatrix();
   mission::PadObservation o;
   o.capture_time_us = static_cast<std::uint64_t>(std::max<int64_t>(capture_us, 0));
@@ -164,13 +175,6 @@ std::vector<uint8_t> MissionCompanion::on_frame(const cv::Mat& gray, int64_t cap
   o.pad_yaw_rad = static_cast<float>(std::atan2(world_from_pad(1, 0), world_from_pad(0, 0)));
   m.pads.push_back(o);
   ++m.counts.poses;
-
-  if (mission.state() == mission::State::kRegister && m.registrar.active()) {
-    // Level pads: their z is NED down, in the camera frame.
-    const Eigen::Vector3d normal_camera = m.config.mount.rotation_body_from_camera.transpose() *
-                                          (world_from_body.transpose() * Eigen::Vector3d::UnitZ());
-    m.registrar.add_frame(gray, pipeline.calibration(), isometry(r.estimate.pose), normal_camera);
-  }
   return out;
 }
 

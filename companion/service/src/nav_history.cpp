@@ -1,6 +1,9 @@
 #include "perch/companion/nav_history.hpp"
 
+#include <algorithm>
+#include <cstdlib>
 #include <type_traits>
+#include <utility>
 
 namespace perch::companion {
 

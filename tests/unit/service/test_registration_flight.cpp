@@ -10,6 +10,7 @@
 
 #include "fc_world.hpp"
 #include "perch/companion/mission_companion.hpp"
+#include "perch/companion/sensor_registrar.hpp"
 #include "world_setup.hpp"
 
 namespace perch::companion::testing {
@@ -96,6 +97,31 @@ TEST(MissionCompanion, RegistersALandedVehiclesSensor) {
     EXPECT_NEAR(j.at("sensor_structure_m")[0].get<double>(), sensor_true.x(), 0.02);
   }
   EXPECT_EQ(registration_lines, 1);
+}
+
+
+TEST(SensorRegistrar, NeedsAStructurePadInTheSameFrame) {
+  const Calibration calib = small_camera();
+  const CameraMount mount = default_mount();
+  const PadLayout l1 = beam_pad(1);
+  auto registrar = SensorRegistrar::create({{"L1", l1, placed({1.5, 0.0, 0.0}, 0.0)}},
+                                           std::nullopt, Eigen::Vector3d(0, 0, 0.1),
+                                           DetectorConfig{}, PoseConfig{});
+  ASSERT_TRUE(registrar.ok()) << registrar.error();
+  render::Renderer renderer(calib, render::RendererOptions{1});
+  // Only the top tag in view: L1 lies 3 m away.
+  render::Scene scene;
+  scene.pads.push_back({l1, placed({4.5, 0.0, 0.0}, 0.0), 0.02});
+  const Eigen::Isometry3d body = render::body_pose({1.5, 0.0, -1.0}, 0.0, 0.0, 0.0);
+  const cv::Mat gray = renderer.render(scene, render::camera_pose(body, mount), {}, 1);
+  registrar->begin("R1", "top tag");
+  const auto r = registrar->add_frame(gray, calib, Eigen::Isometry3d::Identity(), std::nullopt);
+  ASSERT_TRUE(std::holds_alternative<std::string>(r));
+  EXPECT_EQ(std::get<std::string>(r), "no structure reference in view");
+  EXPECT_EQ(registrar->frames_tried(), 1);
+  EXPECT_EQ(registrar->frames_registered(), 0);
+  EXPECT_FALSE(registrar->end().has_value());  // nothing to average
+  EXPECT_FALSE(registrar->active());
 }
 
 }  // namespace
