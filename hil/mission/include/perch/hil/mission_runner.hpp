@@ -1,0 +1,112 @@
+#pragma once
+// A sensor-deployment mission in lockstep: the mission world (every vehicle
+// and its flight controller at 400 Hz) and, per vehicle, the companion's own
+// core (perch::companion::MissionCompanion) in-process, joined only by what
+// joins them on the aircraft: MAVLink bytes through the real codec, camera
+// frames, and the events the companions relay to each other.
+//
+// Per 2.5 ms tick t (simulated time; no clock reads, same seed, same bytes):
+//   companion -> FC bytes due at t  --> MavlinkEndpoint.receive
+//   FC -> companion bytes due at t  --> MissionCompanion.on_fc_bytes
+//   frames due at t                 --> MissionCompanion.on_frame (its LANDING_TARGET -> link)
+//   every companion period          --> MissionCompanion.tick (bytes -> link), events -> others
+//   capture instant and wants_frame --> render the camera's view of the truth at t,
+//                                       deliver at t + latency (N(mean, std), >= 5 ms, in order)
+//   every vehicle steps (controller, precision-landing library, telemetry, physics)
+//   FC output                       --> link, due at t + link latency
+//
+// Companion clock: FC time + a per-vehicle offset, so the companion maps
+// frame times to FC time through its own TIMESYNC, as on the aircraft.
+//
+// Ends when every companion is finished (and each vehicle at rest), or at
+// the simulated-time or wall-clock limit: a hang, which is a failure.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "perch/companion/expected.hpp"
+#include "perch/hil/mission_world.hpp"
+#include "perch/mission/mission_log.hpp"
+
+namespace perch::hil {
+
+struct MissionRunOptions {
+  std::string fleet_file;  // the mission (one vehicle) or fleet file
+  std::string out_dir;     // per-vehicle JSON-lines logs, console logs, trajectory CSV
+  std::uint32_t run = 0;
+  std::uint64_t seed = 1;  // run i uses seed * 1000003 + i
+  double sim_limit_s = 1500.0;
+  double wall_limit_s = 0.0;  // 0: none
+  double link_latency_s = 0.002;
+  int64_t companion_period_us = 10'000;  // MissionCompanion::tick rate
+  int supersample = 1;                   // renderer anti-aliasing
+  double csv_rate_hz = 10.0;
+  /// Companion restart: vehicle `vehicle`'s companion is destroyed at
+  /// `at_s` and a new one, resuming from its log, starts `down_s` later.
+  struct Restart {
+    std::string vehicle;
+    double at_s = 0;
+    double down_s = 2.0;
+  };
+  std::optional<Restart> restart;
+  /// Progress, about once per simulated second.
+  struct Progress {
+    double sim_s;
+    std::vector<std::string> states;  // per vehicle "name:STATE Lk"
+  };
+  std::function<void(const Progress&)> progress;
+  std::ostream* console = nullptr;  // companions' transition lines (null: to files)
+};
+
+/// Truth kept by the HIL for one location of one vehicle.
+struct LocationTruth {
+  std::string name;
+  std::string action;  // "land" / "register"
+  std::string result;  // from the companion's summary
+  std::string reason;
+  std::optional<double> landing_error_m;  // CG vs the pad's landing point, horizontal, at rest
+  std::optional<double> landing_error_n_m, landing_error_e_m;
+  bool on_structure = false;             // came to rest on the structure's top face
+  std::optional<double> sensor_along_m;  // true sensor position along the structure axis
+  // Registration: registered vs true position of the landed vehicle's sensor.
+  std::optional<double> registration_error_m;
+  std::optional<double> registered_along_m, true_along_m;
+  std::string registered_vehicle;
+  std::optional<double> time_to_land_s, time_on_location_s, battery_used_pct;
+};
+
+struct VehicleOutcome {
+  std::string name;
+  bool finished = false;
+  std::string final_state;
+  std::string abort_reason;
+  double duration_s = 0;
+  double battery_start_pct = 0, battery_end_pct = 0;
+  bool at_rest = false;        // disarmed on its feet at the end
+  double max_tilt_deg = 0;     // worst attitude, a crash shows here
+  int restarts = 0;
+  std::vector<LocationTruth> locations;
+  mission::MissionSummary summary;  // the companion's own
+};
+
+struct MissionRunResult {
+  std::uint32_t run = 0;
+  std::uint64_t seed = 0;
+  bool finished = false;  // every companion finished before the limits
+  bool hang = false;
+  std::string hang_reason;
+  double sim_time_s = 0, wall_time_s = 0, cpu_s = 0;
+  std::uint64_t frames_rendered = 0;
+  std::vector<VehicleOutcome> vehicles;
+};
+
+/// Loads the fleet file and the world, and flies one run. Errors: a file
+/// could not be read or the companion could not be set up (says which).
+companion::Expected<MissionRunResult> run_mission(const WorldConfig& world,
+                                                  const MissionRunOptions& options);
+
+}  // namespace perch::hil

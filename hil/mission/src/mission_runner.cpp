@@ -1,0 +1,368 @@
+#include "perch/hil/mission_runner.hpp"
+
+#include <time.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "perch/companion/mission_companion.hpp"
+#include "perch/hil/delay_line.hpp"
+#include "perch/sim/rng.hpp"
+
+namespace perch::hil {
+namespace {
+
+constexpr uint64_t kFrameStream = 201;
+constexpr double kRad = 180.0 / M_PI;
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+double yaw_of(const Eigen::Matrix3d& r) {
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+// DESIGN.md default mount: camera x = body y, camera y = -body x, camera z =
+// body z, at the airframe's camera position.
+companion::CameraMount camera_mount(const sim::Airframe& a) {
+  companion::CameraMount m;
+  m.rotation_body_from_camera << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  m.lever_arm_body_m = a.camera_pos_body_m;
+  m.source = "hil airframe " + a.name;
+  return m;
+}
+
+// One vehicle with its companion and the lines between them.
+struct Slot {
+  std::string name;
+  WorldVehicle* vehicle = nullptr;
+  companion::MissionCompanionConfig config;
+  std::optional<companion::MissionCompanion> companion;
+  int64_t clock_offset_us = 0;  // companion clock - FC clock
+  ByteDelayLine up, down;       // companion -> FC, FC -> companion
+  FrameDelayLine frames;
+  sim::Rng rng;
+  uint64_t next_capture_us = 0;
+  uint64_t frame_index = 0;
+  std::string log_path;
+  std::ofstream jsonl, console_file;
+  std::ostream* console = nullptr;
+  std::optional<uint64_t> restart_due_us;
+  size_t registrations_seen = 0;
+  VehicleOutcome outcome;
+
+  Slot(uint64_t latency_us, uint64_t seed, size_t index)
+      : up(latency_us), down(latency_us), rng(seed, kFrameStream + index) {}
+  int64_t companion_now(uint64_t fc_us) const {
+    return static_cast<int64_t>(fc_us) + clock_offset_us;
+  }
+};
+
+// Horizontal error of the vehicle's CG from the pad's landing point, and
+// where its sensor sits along the structure, while it stands still on it.
+void track_landing(const MissionWorld& world, Slot& s) {
+  const mission::Mission& m = s.companion->mission();
+  if (m.state() != mission::State::kLanded) return;
+  const int k = m.location_index();
+  if (k < 0 || k >= static_cast<int>(s.outcome.locations.size())) return;
+  const sim::Truth& t = s.vehicle->sim().truth();
+  if (t.feet_in_contact < 3 || t.body.vel_ned_mps.norm() > 0.05) return;
+  LocationTruth& lt = s.outcome.locations[static_cast<size_t>(k)];
+  const WorldPad* pad = world.config().find_pad(lt.name);
+  const WorldStructure& st = world.config().structure;
+  const Eigen::Vector3d sensor = s.vehicle->sensor_site_ned_m();
+  const Eigen::Vector3d in_structure = st.site_from_structure().inverse() * sensor;
+  lt.on_structure = std::abs(in_structure.z()) < 0.02 && in_structure.x() >= 0 &&
+                    in_structure.x() <= st.length_m && std::abs(in_structure.y()) <= st.width_m / 2;
+  lt.sensor_along_m = in_structure.x();
+  if (pad) {
+    const Eigen::Vector3d e = s.vehicle->cg_site_ned_m() - pad->pos_site_ned_m;
+    lt.landing_error_n_m = e.x();
+    lt.landing_error_e_m = e.y();
+    lt.landing_error_m = e.head<2>().norm();
+  }
+}
+
+// A new registration: compare with the true sensor of the vehicle whose top
+// tag it registered.
+void track_registrations(const MissionWorld& world, const std::vector<Slot*>& slots, Slot& s) {
+  const auto& regs = s.companion->registrations();
+  for (; s.registrations_seen < regs.size(); ++s.registrations_seen) {
+    const companion::SensorRegistration& r = regs[s.registrations_seen];
+    const auto& locs = s.config.vehicle.config.locations;
+    for (size_t k = 0; k < locs.size(); ++k) {
+      if (locs[k].name != r.location || locs[k].tag_ids.empty()) continue;
+      for (const Slot* other : slots) {
+        if (other->vehicle->spec().top_tag_id != locs[k].tag_ids.front()) continue;
+        LocationTruth& lt = s.outcome.locations[k];
+        const Eigen::Vector3d truth = other->vehicle->sensor_site_ned_m();
+        const WorldStructure& st = world.config().structure;
+        const Eigen::Isometry3d structure_from_site = st.site_from_structure().inverse();
+        lt.registered_vehicle = other->name;
+        lt.registration_error_m = (r.registration.sensor_structure_m - truth).norm();
+        lt.registered_along_m = (structure_from_site * r.registration.sensor_structure_m).x();
+        lt.true_along_m = (structure_from_site * truth).x();
+      }
+    }
+  }
+}
+
+companion::Status start_companion(Slot& s, int first_location) {
+  auto c = companion::MissionCompanion::create(s.config, s.jsonl, s.console, first_location);
+  if (!c) return companion::make_error(s.name + ": companion: " + c.error());
+  s.companion.emplace(std::move(c).value());
+  return companion::ok_status();
+}
+
+std::string state_line(const Slot& s) {
+  if (!s.companion) return s.name + ":(restarting)";
+  const mission::Mission& m = s.companion->mission();
+  std::string line = s.name + ":" + mission::to_string(m.state());
+  const int k = m.location_index();
+  const auto& locs = s.config.vehicle.config.locations;
+  if (k >= 0 && k < static_cast<int>(locs.size())) line += " " + locs[static_cast<size_t>(k)].name;
+  return line;
+}
+
+void write_csv_row(std::ostream& csv, double t, const Slot& s) {
+  const WorldVehicle& v = *s.vehicle;
+  const Eigen::Isometry3d b = v.site_from_body();
+  const Eigen::Vector3d p = b.translation();
+  const fc::FcStatus& st = v.fc().status();
+  csv << t << ',' << s.name << ',' << p.x() << ',' << p.y() << ',' << p.z() << ','
+      << yaw_of(b.linear()) * kRad << ',' << fc::to_string(st.mode) << ',' << st.armed << ','
+      << (s.companion ? mission::to_string(s.companion->mission().state()) : "RESTARTING") << ','
+      << (s.companion ? s.companion->mission().location_index() : -1) << ','
+      << v.sim().sensors().battery.remaining * 100 << ',' << v.sim().truth().feet_in_contact
+      << '\n';
+}
+
+}  // namespace
+
+companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
+                                                  const MissionRunOptions& opt) {
+  const auto wall_t0 = std::chrono::steady_clock::now();
+  const double cpu_t0 = thread_cpu_s();
+  MissionRunResult result;
+  result.run = opt.run;
+  result.seed = opt.seed * 1000003ULL + opt.run;
+
+  const mission::FleetLoad fleet = mission::load_fleet_file(opt.fleet_file);
+  if (const auto* errs = std::get_if<std::vector<mission::ConfigError>>(&fleet)) {
+    std::string all;
+    for (const mission::ConfigError& e : *errs) all += (all.empty() ? "" : "\n") + e.to_string();
+    return companion::make_error(all);
+  }
+  const auto& vehicles = std::get<std::vector<mission::VehicleMission>>(fleet);
+  std::vector<WorldVehicleSpec> specs;
+  for (const mission::VehicleMission& v : vehicles) {
+    WorldVehicleSpec w;
+    w.name = v.name;
+    w.top_tag_id = v.top_tag_id;
+    w.top_tag_side_m = v.top_tag_side_m;
+    w.top_tag_height_m = v.top_tag_height_m;
+    w.home_site_ned_m = {v.home_site_ned_m[0], v.home_site_ned_m[1], v.home_site_ned_m[2]};
+    specs.push_back(w);
+  }
+  MissionWorld world(world_cfg, specs, result.seed);
+
+  auto calib = companion::load_calibration(companion::default_calibration_path());
+  if (!calib) return companion::make_error("calibration: " + calib.error());
+  render::RendererOptions ro;
+  ro.supersample = opt.supersample;
+  const render::Renderer renderer(*calib, ro);
+  const Scenario& cond = world_cfg.conditions;
+  const uint64_t frame_period_us = static_cast<uint64_t>(1e6 / cond.camera.rate_hz);
+
+  std::vector<std::unique_ptr<Slot>> slots;
+  std::vector<Slot*> slot_ptrs;
+  for (size_t i = 0; i < specs.size(); ++i) {
+    auto s = std::make_unique<Slot>(static_cast<uint64_t>(opt.link_latency_s * 1e6), result.seed, i);
+    s->name = specs[i].name;
+    s->vehicle = &world.vehicle(i);
+    s->clock_offset_us = 1'000'000 * static_cast<int64_t>(i + 1) + 12'345;
+    auto cfg = companion::load_mission_companion_config(
+        opt.fleet_file, s->name, *calib, camera_mount(s->vehicle->sim().config().airframe));
+    if (!cfg) return companion::make_error(cfg.error());
+    s->config = std::move(cfg).value();
+    s->log_path = opt.out_dir + "/" + s->name + ".jsonl";
+    s->jsonl.open(s->log_path);
+    if (!s->jsonl) return companion::make_error(s->log_path + ": cannot write the mission log");
+    if (opt.console) {
+      s->console = opt.console;
+    } else {
+      s->console_file.open(opt.out_dir + "/" + s->name + ".console.txt");
+      s->console = &s->console_file;
+    }
+    s->outcome.name = s->name;
+    for (const mission::Location& l : s->config.vehicle.config.locations) {
+      LocationTruth lt;
+      lt.name = l.name;
+      lt.action = mission::to_string(l.action);
+      s->outcome.locations.push_back(lt);
+    }
+    s->outcome.battery_start_pct = s->vehicle->sim().sensors().battery.remaining * 100;
+    if (auto st = start_companion(*s, 0); !st) return companion::make_error(st.error());
+    slot_ptrs.push_back(s.get());
+    slots.push_back(std::move(s));
+  }
+
+  std::ofstream csv(opt.out_dir + "/trajectory.csv");
+  csv << "time_s,vehicle,n_m,e_m,d_m,yaw_deg,mode,armed,state,location,battery_pct,feet\n";
+  const uint64_t csv_every_us = static_cast<uint64_t>(1e6 / opt.csv_rate_hz);
+  uint64_t next_csv_us = 0, next_progress_us = 0, next_companion_us = 0;
+  const uint64_t sim_limit_us = static_cast<uint64_t>(opt.sim_limit_s * 1e6);
+
+  auto all_finished = [&] {
+    for (const Slot* s : slot_ptrs)
+      if (!s->companion || !s->companion->finished()) return false;
+    return true;
+  };
+
+  while (!all_finished()) {
+    const uint64_t now = world.time_us();
+    if (now >= sim_limit_us) {
+      result.hang = true;
+      result.hang_reason = "simulated-time limit " + std::to_string(opt.sim_limit_s) + " s";
+      break;
+    }
+    if (opt.wall_limit_s > 0 && (now & 0x3FFFF) < world.tick_us()) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_t0).count();
+      if (wall > opt.wall_limit_s) {
+        result.hang = true;
+        result.hang_reason = "wall-clock limit " + std::to_string(opt.wall_limit_s) + " s";
+        break;
+      }
+    }
+    const bool companion_tick = now >= next_companion_us;
+    if (companion_tick) next_companion_us = now + static_cast<uint64_t>(opt.companion_period_us);
+
+    for (size_t vi = 0; vi < slot_ptrs.size(); ++vi) {
+      Slot* s = slot_ptrs[vi];
+      s->vehicle->receive(s->up.take_due(now), now);
+      const std::vector<uint8_t> rx = s->down.take_due(now);
+
+      if (opt.restart && opt.restart->vehicle == s->name) {
+        if (s->companion && !s->restart_due_us && now >= static_cast<uint64_t>(opt.restart->at_s * 1e6)) {
+          s->companion.reset();  // the process dies: its lines go quiet
+          s->jsonl.close();
+          s->up.clear();
+          s->frames.clear();
+          s->restart_due_us = now + static_cast<uint64_t>(opt.restart->down_s * 1e6);
+        }
+        if (!s->companion && s->restart_due_us && now >= *s->restart_due_us) {
+          std::ifstream previous(s->log_path);
+          const auto first = mission::first_unfinished_location(previous, s->config.vehicle.config);
+          if (const auto* why = std::get_if<std::string>(&first))
+            return companion::make_error(s->log_path + ": " + *why);
+          s->jsonl.open(s->log_path, std::ios::app);
+          if (auto st = start_companion(*s, std::get<int>(first)); !st)
+            return companion::make_error(st.error());
+          ++s->outcome.restarts;
+        }
+      }
+      if (!s->companion) continue;
+
+      const int64_t cnow = s->companion_now(now);
+      if (!rx.empty()) s->companion->on_fc_bytes(rx.data(), rx.size(), cnow);
+      DelayedFrame f;
+      while (s->frames.pop_due(now, &f))
+        s->up.push(now, s->companion->on_frame(f.gray, s->companion_now(f.capture_us), cnow));
+      if (companion_tick) {
+        s->up.push(now, s->companion->tick(cnow));
+        for (const std::string& e : s->companion->take_events())
+          for (Slot* other : slot_ptrs)
+            if (other != s && other->companion) other->companion->on_event(e);
+      }
+      if (now >= s->next_capture_us) {
+        s->next_capture_us = now + frame_period_us;
+        if (s->companion->wants_frame(cnow)) {
+          const Eigen::Isometry3d cam =
+              render::camera_pose(s->vehicle->site_from_body(), s->config.mount);
+          DelayedFrame df;
+          df.capture_us = now;
+          df.gray = renderer.render(world.scene_for(vi, cam),
+                                    cam, render::Imaging{}, result.seed * 7919ULL + s->frame_index++);
+          const double lat_s = std::max(
+              0.005, cond.camera.latency_mean_ms * 1e-3 + cond.camera.latency_std_ms * 1e-3 * s->rng.normal());
+          df.due_us = now + static_cast<uint64_t>(lat_s * 1e6);
+          s->frames.push(std::move(df));
+          ++result.frames_rendered;
+        }
+      }
+      if (companion_tick) {
+        track_landing(world, *s);
+        track_registrations(world, slot_ptrs, *s);
+      }
+    }
+
+    world.step();
+    const uint64_t after = world.time_us();
+    for (Slot* s : slot_ptrs) {
+      s->down.push(after, s->vehicle->take_output());
+      const Eigen::Matrix3d r = s->vehicle->site_from_body().linear();
+      const double tilt = std::acos(std::clamp(r(2, 2), -1.0, 1.0)) * kRad;
+      s->outcome.max_tilt_deg = std::max(s->outcome.max_tilt_deg, tilt);
+    }
+    if (after >= next_csv_us) {
+      next_csv_us = after + csv_every_us;
+      for (const Slot* s : slot_ptrs) write_csv_row(csv, after * 1e-6, *s);
+    }
+    if (opt.progress && after >= next_progress_us) {
+      next_progress_us = after + 1'000'000;
+      MissionRunOptions::Progress p{after * 1e-6, {}};
+      for (const Slot* s : slot_ptrs) p.states.push_back(state_line(*s));
+      opt.progress(p);
+    }
+  }
+  result.finished = !result.hang;
+
+  // One second more for the vehicles to settle, then the truth at rest.
+  for (int i = 0; i < 400; ++i) {
+    world.step();
+    for (Slot* s : slot_ptrs)
+      if (s->companion) track_landing(world, *s);
+  }
+  for (Slot* s : slot_ptrs) {
+    VehicleOutcome& o = s->outcome;
+    o.at_rest = s->vehicle->resting();
+    o.battery_end_pct = s->vehicle->sim().sensors().battery.remaining * 100;
+    if (!s->companion) continue;
+    std::vector<std::optional<float>> errors;
+    for (const LocationTruth& lt : o.locations)
+      errors.push_back(lt.landing_error_m ? std::optional<float>(static_cast<float>(*lt.landing_error_m))
+                                          : std::nullopt);
+    o.summary = s->companion->finish(s->companion_now(world.time_us()), errors);
+    o.finished = s->companion->finished();
+    o.final_state = o.summary.final_state;
+    o.abort_reason = o.summary.abort_reason;
+    o.duration_s = o.summary.duration_s;
+    for (size_t k = 0; k < o.locations.size() && k < o.summary.locations.size(); ++k) {
+      const mission::LocationSummary& ls = o.summary.locations[k];
+      LocationTruth& lt = o.locations[k];
+      lt.result = ls.result;
+      lt.reason = ls.reason;
+      lt.time_to_land_s = ls.time_to_land_s;
+      lt.time_on_location_s = ls.time_on_location_s;
+      lt.battery_used_pct = ls.battery_used_pct;
+      if (ls.result != "landed") {
+        lt.landing_error_m.reset();
+        lt.landing_error_n_m.reset();
+        lt.landing_error_e_m.reset();
+      }
+    }
+    result.vehicles.push_back(o);
+  }
+  result.sim_time_s = world.time_us() * 1e-6;
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_t0).count();
+  result.cpu_s = thread_cpu_s() - cpu_t0;
+  return result;
+}
+
+}  // namespace perch::hil

@@ -1,0 +1,226 @@
+// perch-hil-mission (`perch-hil mission`): sensor-deployment missions in the
+// HIL, in lockstep (default) with the companion's own core in-process, or in
+// real time over a pty with the real perch-companion (--realtime).
+//
+//   perch-hil mission --mission FILE [--world FILE] [--runs N] [--seed S]
+//       [--jobs J] [--out DIR] [--sim-limit-s T] [--wall-limit-s T]
+//       [--restart VEHICLE:AT_S[:DOWN_S]] [--supersample K] [--no-plots]
+//
+// Writes DIR/run_NNN/{VEHICLE.jsonl, VEHICLE.console.txt, trajectory.csv,
+// truth.json, modal_positions.jsonl}, DIR/summary.json, the table on
+// stdout, a progress bar on stderr and the PNG plots. Exit 0 when every run
+// passes (README.md), 1 otherwise, 2 on bad arguments or files.
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "perch/hil/mission_report.hpp"
+#include "perch/hil/mission_runner.hpp"
+
+namespace fs = std::filesystem;
+using namespace perch::hil;
+
+namespace {
+
+int usage(const char* why) {
+  if (why) std::fprintf(stderr, "perch-hil-mission: %s\n", why);
+  std::fprintf(why ? stderr : stdout,
+               "usage: perch-hil mission --mission FILE [--world FILE] [--runs N] [--seed S]\n"
+               "           [--jobs J] [--out DIR] [--sim-limit-s T] [--wall-limit-s T]\n"
+               "           [--restart VEHICLE:AT_S[:DOWN_S]] [--supersample K] [--no-plots]\n"
+               "  --world defaults to beam-world.yaml beside the mission file.\n");
+  return why ? 2 : 0;
+}
+
+fs::path self_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::current_path() : exe.parent_path();
+}
+
+bool parse_number(const std::string& s, double* out) {
+  char* end = nullptr;
+  *out = std::strtod(s.c_str(), &end);
+  return !s.empty() && end && *end == '\0';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string mission_file, world_file, out_dir = "/tmp/perch-mission";
+  unsigned runs = 1, jobs = 1;
+  double seed = 1;
+  bool plots = true;
+  MissionRunOptions base;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "perch-hil-mission: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    auto number = [&](double lo, double hi) {
+      const std::string v = value();
+      double x = 0;
+      if (!parse_number(v, &x) || x < lo || x > hi) {
+        std::fprintf(stderr, "perch-hil-mission: %s: '%s' is not a number in [%g, %g]\n",
+                     a.c_str(), v.c_str(), lo, hi);
+        std::exit(2);
+      }
+      return x;
+    };
+    if (a == "--help" || a == "-h") return usage(nullptr);
+    if (a == "--mission") {
+      mission_file = value();
+    } else if (a == "--world") {
+      world_file = value();
+    } else if (a == "--runs") {
+      runs = static_cast<unsigned>(number(1, 100000));
+    } else if (a == "--seed") {
+      seed = number(0, 1e15);
+    } else if (a == "--jobs") {
+      jobs = static_cast<unsigned>(number(1, 64));
+    } else if (a == "--out") {
+      out_dir = value();
+    } else if (a == "--sim-limit-s") {
+      base.sim_limit_s = number(1, 1e6);
+    } else if (a == "--wall-limit-s") {
+      base.wall_limit_s = number(0, 1e6);
+    } else if (a == "--supersample") {
+      base.supersample = static_cast<int>(number(1, 4));
+    } else if (a == "--no-plots") {
+      plots = false;
+    } else if (a == "--restart") {
+      const std::string v = value();
+      MissionRunOptions::Restart r;
+      const size_t c1 = v.find(':');
+      const size_t c2 = c1 == std::string::npos ? c1 : v.find(':', c1 + 1);
+      double at = 0, down = r.down_s;
+      if (c1 == std::string::npos || c1 == 0 ||
+          !parse_number(v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1), &at) ||
+          (c2 != std::string::npos && !parse_number(v.substr(c2 + 1), &down)) || at < 0 || down < 0)
+        return usage("--restart: expected VEHICLE:AT_S[:DOWN_S], e.g. uav1:60:2");
+      r.vehicle = v.substr(0, c1);
+      r.at_s = at;
+      r.down_s = down;
+      base.restart = r;
+    } else {
+      return usage(("unknown argument '" + a + "'").c_str());
+    }
+  }
+  if (mission_file.empty()) return usage("--mission FILE is required");
+  if (world_file.empty())
+    world_file = (fs::path(mission_file).parent_path() / "beam-world.yaml").string();
+  const auto world = load_world_file(world_file);
+  if (!world) {
+    std::fprintf(stderr, "%s\n", world.error().c_str());
+    return 2;
+  }
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "perch-hil-mission: cannot create %s: %s\n", out_dir.c_str(),
+                 ec.message().c_str());
+    return 2;
+  }
+  const std::string name = fs::path(mission_file).stem().string();
+
+  std::vector<MissionRunResult> results(runs);
+  std::vector<std::string> errors(runs);
+  std::atomic<unsigned> next{0}, done{0}, hangs{0};
+  std::mutex io;
+  std::string last_state;
+  auto progress = [&] {
+    const unsigned d = done.load();
+    const int width = 30;
+    const int filled = static_cast<int>(width * static_cast<double>(d) / runs);
+    std::fprintf(stderr, "\r%s [%.*s%*s] %u/%u hangs %u  %-60.60s", name.c_str(), filled,
+                 "##############################", width - filled, "", d, runs, hangs.load(),
+                 last_state.c_str());
+    std::fflush(stderr);
+  };
+  auto worker = [&] {
+    for (unsigned i = next++; i < runs; i = next++) {
+      char dir[32];
+      std::snprintf(dir, sizeof dir, "run_%03u", i);
+      const fs::path run_dir = fs::path(out_dir) / dir;
+      fs::create_directories(run_dir, ec);
+      MissionRunOptions opt = base;
+      opt.fleet_file = mission_file;
+      opt.out_dir = run_dir.string();
+      opt.run = i;
+      opt.seed = static_cast<uint64_t>(seed);
+      opt.progress = [&, i](const MissionRunOptions::Progress& p) {
+        std::lock_guard<std::mutex> lock(io);
+        char head[48];
+        std::snprintf(head, sizeof head, "run %u %6.1f s", i, p.sim_s);
+        last_state = head;
+        for (const std::string& s : p.states) last_state += " " + s;
+        progress();
+      };
+      auto r = run_mission(*world, opt);
+      if (!r) {
+        errors[i] = r.error();
+        ++done;
+        continue;
+      }
+      results[i] = std::move(r).value();
+      {
+        std::ofstream f(run_dir / "truth.json");
+        f << to_json(results[i]).dump(2) << '\n';
+        std::ofstream m(run_dir / "modal_positions.jsonl");
+        write_modal_positions(*world, results[i], m);
+      }
+      if (results[i].hang) ++hangs;
+      ++done;
+      std::lock_guard<std::mutex> lock(io);
+      progress();
+    }
+  };
+  progress();
+  std::vector<std::thread> pool;
+  for (unsigned j = 0; j < std::min(jobs, runs); ++j) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  std::fprintf(stderr, "\n");
+  for (const std::string& e : errors) {
+    if (!e.empty()) {
+      std::fprintf(stderr, "%s\n", e.c_str());
+      return 2;
+    }
+  }
+
+  const MissionCampaignSummary sum = summarize_missions(name, results);
+  {
+    nlohmann::json j = to_json(sum);
+    j["mission_file"] = mission_file;
+    j["world_file"] = world_file;
+    j["seed"] = static_cast<uint64_t>(seed);
+    j["jobs"] = jobs;
+    j["world"] = to_json(*world);
+    nlohmann::json rs = nlohmann::json::array();
+    for (const MissionRunResult& r : results) rs.push_back(to_json(r));
+    j["run_results"] = rs;
+    std::ofstream f(fs::path(out_dir) / "summary.json");
+    f << j.dump(2) << '\n';
+  }
+  std::printf("%s", summary_table(sum).c_str());
+  if (plots) {
+    const fs::path script = self_dir() / "perch-hil-mission-plots.py";
+    const char* python = access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+    const std::string cmd = std::string(python) + " '" + script.string() + "' '" + out_dir +
+                            "' '" + world_file + "'";
+    if (std::system(cmd.c_str()) != 0)
+      std::fprintf(stderr, "perch-hil-mission: plotting failed (%s)\n", cmd.c_str());
+  }
+  return sum.pass() ? 0 : 1;
+}
