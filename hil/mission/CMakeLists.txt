@@ -4,7 +4,7 @@
 # perch-hil-mission (`perch-hil mission`).
 # hil/ sub-folders are added in name order: render, sim and realtime come
 # later, so they are tested by folder, not by target.
-if(NOT TARGET perch::firmware OR NOT TARGET perch::companion_config
+if(NOT TARGET perch::firmware OR NOT TARGET perch::companion_service
    OR NOT EXISTS ${PERCH_SOURCE_DIR}/hil/render/CMakeLists.txt)
   return()
 endif()
@@ -15,11 +15,21 @@ add_library(perch_hil_mission STATIC
   src/world_config.cpp
   src/mission_world.cpp
   src/delay_line.cpp
-  src/mission_report.cpp)
+  src/mission_report.cpp
+  src/mission_runner.cpp)
 add_library(perch::hil_mission ALIAS perch_hil_mission)
 target_include_directories(perch_hil_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(perch_hil_mission
   PUBLIC perch::hil_lockstep perch::fc_precland perch::render perch::companion_config
-         perch::mission
+         perch::mission perch::companion_service
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 perch_target_warnings(perch_hil_mission)
+
+add_executable(perch-hil-mission src/perch_hil_mission.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(perch-hil-mission PRIVATE perch::hil_mission nlohmann_json::nlohmann_json
+                      Threads::Threads)
+perch_target_warnings(perch-hil-mission)
+# The plotting script sits next to the program that calls it.
+configure_file(plots/perch-hil-mission-plots.py ${CMAKE_BINARY_DIR}/bin/perch-hil-mission-plots.py
+               COPYONLY)

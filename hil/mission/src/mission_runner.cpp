@@ -154,11 +154,8 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
   result.seed = opt.seed * 1000003ULL + opt.run;
 
   const mission::FleetLoad fleet = mission::load_fleet_file(opt.fleet_file);
-  if (const auto* errs = std::get_if<std::vector<mission::ConfigError>>(&fleet)) {
-    std::string all;
-    for (const mission::ConfigError& e : *errs) all += (all.empty() ? "" : "\n") + e.to_string();
-    return companion::make_error(all);
-  }
+  if (const auto* errs = std::get_if<std::vector<mission::ConfigError>>(&fleet))
+    return companion::make_error(mission::format_errors(*errs));
   const auto& vehicles = std::get<std::vector<mission::VehicleMission>>(fleet);
   std::vector<WorldVehicleSpec> specs;
   for (const mission::VehicleMission& v : vehicles) {

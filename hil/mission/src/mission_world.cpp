@@ -102,6 +102,8 @@ MissionWorld::MissionWorld(WorldConfig config, const std::vector<WorldVehicleSpe
     sim::SimConfig c = sim_config(config_.conditions, 0);
     c.terrain = terrain_in_frame(config_.structure, v.home_site_ned_m);
     c.seed = vehicle_seed(seed, i);
+    if (config_.navigation.pos_h_sigma_m) c.nav.pos_h_sigma_m = *config_.navigation.pos_h_sigma_m;
+    if (config_.navigation.pos_v_sigma_m) c.nav.pos_v_sigma_m = *config_.navigation.pos_v_sigma_m;
     c.initial = sim::Vehicle::resting(c.airframe, c.terrain, 0.0, 0.0, v.yaw_rad);
     vehicles_.push_back(std::make_unique<WorldVehicle>(v, c, fc_params(config_.conditions)));
   }

@@ -155,7 +155,7 @@ companion::Expected<WorldConfig> parse_world(const std::string& yaml_text, const
     return companion::make_error(file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) return companion::make_error(file + ": expected a mapping at the top");
-  rd.only(root, "", {"name", "conditions", "structure", "pads", "occlusions"});
+  rd.only(root, "", {"name", "conditions", "structure", "pads", "occlusions", "navigation"});
 
   WorldConfig w;
   w.file = file;
@@ -237,6 +237,16 @@ companion::Expected<WorldConfig> parse_world(const std::string& yaml_text, const
           rd.error(occ[i]["pad"], path + "pad", "no pad named '" + o.pad + "'");
         w.occlusions.push_back(o);
       }
+    }
+  }
+
+  if (const YAML::Node nav = root["navigation"]) {
+    if (rd.require_map(nav, root, "navigation")) {
+      rd.only(nav, "navigation.", {"pos_h_sigma_m", "pos_v_sigma_m"});
+      if (nav["pos_h_sigma_m"])
+        w.navigation.pos_h_sigma_m = rd.number(nav, "pos_h_sigma_m", "navigation.", true, 1, 0, 10);
+      if (nav["pos_v_sigma_m"])
+        w.navigation.pos_v_sigma_m = rd.number(nav, "pos_v_sigma_m", "navigation.", true, 0.3, 0, 10);
     }
   }
 

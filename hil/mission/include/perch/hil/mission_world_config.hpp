@@ -10,6 +10,7 @@
 // structure frame S (registration) has its origin at the structure's
 // `origin_ned_m` (the beam's first support, on its top surface centreline),
 // x along the structure (`yaw_deg` from north), z down.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,13 @@ struct Occlusion {
   double below_height_m = 0.0;
 };
 
+/// Overrides of the conditions' navigation-solution errors (sim::NavConfig):
+/// the slow position biases of a GPS-grade solution (1 m horizontal, 0.3 m
+/// vertical, 1-sigma) or of a better one (RTK, indoor positioning).
+struct NavOverride {
+  std::optional<double> pos_h_sigma_m, pos_v_sigma_m;
+};
+
 struct WorldConfig {
   std::string name;
   std::string file;
@@ -58,6 +66,7 @@ struct WorldConfig {
   WorldStructure structure;
   std::vector<WorldPad> pads;
   std::vector<Occlusion> occlusions;
+  NavOverride navigation;
 
   const WorldPad* find_pad(const std::string& name) const;
 };
