@@ -87,6 +87,7 @@ nlohmann::json to_json(const MissionRunResult& r) {
                       {"action", l.action},
                       {"result", l.result},
                       {"reason", l.reason},
+                      {"landing_attempts", l.landing_attempts},
                       {"landing_error_m", opt(l.landing_error_m)},
                       {"landing_error_n_m", opt(l.landing_error_n_m)},
                       {"landing_error_e_m", opt(l.landing_error_e_m)},

@@ -53,7 +53,7 @@ struct Slot {
   std::string log_path;
   std::ofstream jsonl, console_file;
   std::ostream* console = nullptr;
-  std::optional<uint64_t> restart_due_us;
+  std::optional<uint64_t> kill_us, restart_due_us;
   size_t registrations_seen = 0;
   VehicleOutcome outcome;
 
@@ -246,7 +246,9 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
       const std::vector<uint8_t> rx = s->down.take_due(now);
 
       if (opt.restart && opt.restart->vehicle == s->name) {
-        if (s->companion && !s->restart_due_us && now >= static_cast<uint64_t>(opt.restart->at_s * 1e6)) {
+        if (opt.restart->after_event.empty() && !s->kill_us && s->outcome.restarts == 0)
+          s->kill_us = static_cast<uint64_t>(opt.restart->at_s * 1e6);
+        if (s->companion && s->kill_us && !s->restart_due_us && now >= *s->kill_us) {
           s->companion.reset();  // the process dies: its lines go quiet
           s->jsonl.close();
           s->up.clear();
@@ -273,9 +275,13 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
         s->up.push(now, s->companion->on_frame(f.gray, s->companion_now(f.capture_us), cnow));
       if (companion_tick) {
         s->up.push(now, s->companion->tick(cnow));
-        for (const std::string& e : s->companion->take_events())
+        for (const std::string& e : s->companion->take_events()) {
           for (Slot* other : slot_ptrs)
             if (other != s && other->companion) other->companion->on_event(e);
+          if (opt.restart && opt.restart->vehicle == s->name && !s->kill_us &&
+              !opt.restart->after_event.empty() && e == s->name + " " + opt.restart->after_event)
+            s->kill_us = now + static_cast<uint64_t>(opt.restart->at_s * 1e6);
+        }
       }
       if (now >= s->next_capture_us) {
         s->next_capture_us = now + frame_period_us;
@@ -345,6 +351,7 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
       LocationTruth& lt = o.locations[k];
       lt.result = ls.result;
       lt.reason = ls.reason;
+      lt.landing_attempts = ls.landing_attempts;
       lt.time_to_land_s = ls.time_to_land_s;
       lt.time_on_location_s = ls.time_on_location_s;
       lt.battery_used_pct = ls.battery_used_pct;

@@ -4,7 +4,7 @@
 //
 //   perch-hil mission --mission FILE [--world FILE] [--runs N] [--seed S]
 //       [--jobs J] [--out DIR] [--sim-limit-s T] [--wall-limit-s T]
-//       [--restart VEHICLE:AT_S[:DOWN_S]] [--supersample K] [--no-plots]
+//       [--restart VEHICLE[@EVENT]:AT_S[:DOWN_S]] [--supersample K] [--no-plots]
 //
 // Writes DIR/run_NNN/{VEHICLE.jsonl, VEHICLE.console.txt, trajectory.csv,
 // truth.json, modal_positions.jsonl}, DIR/summary.json, the table on
@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -35,7 +36,7 @@ int usage(const char* why) {
   std::fprintf(why ? stderr : stdout,
                "usage: perch-hil mission --mission FILE [--world FILE] [--runs N] [--seed S]\n"
                "           [--jobs J] [--out DIR] [--sim-limit-s T] [--wall-limit-s T]\n"
-               "           [--restart VEHICLE:AT_S[:DOWN_S]] [--supersample K] [--no-plots]\n"
+               "           [--restart VEHICLE[@EVENT]:AT_S[:DOWN_S]] [--supersample K] [--no-plots]\n"
                "  --world defaults to beam-world.yaml beside the mission file.\n");
   return why ? 2 : 0;
 }
@@ -101,15 +102,22 @@ int main(int argc, char** argv) {
     } else if (a == "--no-plots") {
       plots = false;
     } else if (a == "--restart") {
-      const std::string v = value();
+      std::string v = value();
       MissionRunOptions::Restart r;
+      // VEHICLE[@EVENT]:AT_S[:DOWN_S], e.g. uav1@left L1:3:2
+      const size_t at_sign = v.find('@');
+      if (at_sign != std::string::npos) {
+        const size_t colon = v.find(':', at_sign);
+        r.after_event = v.substr(at_sign + 1, colon == std::string::npos ? colon : colon - at_sign - 1);
+        v.erase(at_sign, colon == std::string::npos ? colon : colon - at_sign);
+      }
       const size_t c1 = v.find(':');
       const size_t c2 = c1 == std::string::npos ? c1 : v.find(':', c1 + 1);
       double at = 0, down = r.down_s;
       if (c1 == std::string::npos || c1 == 0 ||
           !parse_number(v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1), &at) ||
           (c2 != std::string::npos && !parse_number(v.substr(c2 + 1), &down)) || at < 0 || down < 0)
-        return usage("--restart: expected VEHICLE:AT_S[:DOWN_S], e.g. uav1:60:2");
+        return usage("--restart: expected VEHICLE[@EVENT]:AT_S[:DOWN_S], e.g. 'uav1@left L1:3:2'");
       r.vehicle = v.substr(0, c1);
       r.at_s = at;
       r.down_s = down;
@@ -140,6 +148,7 @@ int main(int argc, char** argv) {
   std::atomic<unsigned> next{0}, done{0}, hangs{0};
   std::mutex io;
   std::string last_state;
+  auto last_print = std::chrono::steady_clock::now();
   auto progress = [&] {
     const unsigned d = done.load();
     const int width = 30;
@@ -166,6 +175,9 @@ int main(int argc, char** argv) {
         std::snprintf(head, sizeof head, "run %u %6.1f s", i, p.sim_s);
         last_state = head;
         for (const std::string& s : p.states) last_state += " " + s;
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_print < std::chrono::milliseconds(500)) return;
+        last_print = now;
         progress();
       };
       auto r = run_mission(*world, opt);

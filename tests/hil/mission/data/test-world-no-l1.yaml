@@ -1,6 +1,6 @@
 # The test beam without its L1 pad (a pad that is missing).
 name: test-beam-no-l1
-conditions: ../../../../hil/scenarios/paper-qav210-beam.yaml
+conditions: test-conditions.yaml
 structure: {name: beam, origin_ned_m: [2.000, 0.0, -3.0], yaw_deg: 0, length_m: 1.825, width_m: 0.305}
 pads:
   - {name: L2, pad: ../../../../hil/missions/pads/beam-l2.yaml, pos_ned_m: [2.9125, 0.0, -3.0], yaw_deg: 0}

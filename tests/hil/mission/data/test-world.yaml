@@ -1,7 +1,7 @@
 # The beam world of hil/missions/beam-world.yaml (same beam, same pads), for
 # the fast HIL mission tests.
 name: test-beam
-conditions: ../../../../hil/scenarios/paper-qav210-beam.yaml
+conditions: test-conditions.yaml
 structure: {name: beam, origin_ned_m: [2.000, 0.0, -3.0], yaw_deg: 0, length_m: 1.825, width_m: 0.305}
 pads:
   - {name: L1, pad: ../../../../hil/missions/pads/beam-l1.yaml, pos_ned_m: [2.45625, 0.0, -3.0], yaw_deg: 0}

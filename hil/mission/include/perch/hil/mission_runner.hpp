@@ -45,10 +45,14 @@ struct MissionRunOptions {
   int64_t companion_period_us = 10'000;  // MissionCompanion::tick rate
   int supersample = 1;                   // renderer anti-aliasing
   double csv_rate_hz = 10.0;
-  /// Companion restart: vehicle `vehicle`'s companion is destroyed at
-  /// `at_s` and a new one, resuming from its log, starts `down_s` later.
+  /// Companion restart: vehicle `vehicle`'s companion is destroyed `at_s`
+  /// after its milestone `after_event` (e.g. "left L1"; empty: after the
+  /// start) and a new one, constructed at the first unfinished location of
+  /// its log (failsafe.on_restart decides what it does), starts `down_s`
+  /// later. Meanwhile the flight controller hears nothing.
   struct Restart {
     std::string vehicle;
+    std::string after_event;
     double at_s = 0;
     double down_s = 2.0;
   };
@@ -68,6 +72,7 @@ struct LocationTruth {
   std::string action;  // "land" / "register"
   std::string result;  // from the companion's summary
   std::string reason;
+  int landing_attempts = 0;
   std::optional<double> landing_error_m;  // CG vs the pad's landing point, horizontal, at rest
   std::optional<double> landing_error_n_m, landing_error_e_m;
   bool on_structure = false;             // came to rest on the structure's top face

@@ -1,0 +1,192 @@
+// HIL missions in lockstep: the real MissionCompanion (vision pipeline with
+// libapriltag on rendered frames, link core, mission state machine) flies the
+// simulated vehicle and flight controller through the real MAVLink codec.
+// Short test missions beside the beam (tests/hil/mission/data) exercise the
+// failure paths of issue 6; each runs in seconds of CPU.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "perch/hil/mission_report.hpp"
+#include "perch/hil/mission_runner.hpp"
+
+namespace perch::hil {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string data(const std::string& name) {
+  const char* src = std::getenv("PERCH_SOURCE_DIR");
+  return std::string(src ? src : ".") + "/tests/hil/mission/data/" + name;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("perch-hil-mission-test-" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+struct Flown {
+  MissionRunResult result;
+  fs::path dir;
+};
+
+Flown fly(const std::string& mission, const std::string& world,
+          std::optional<MissionRunOptions::Restart> restart = std::nullopt) {
+  auto w = load_world_file(data(world));
+  EXPECT_TRUE(w.ok()) << w.error();
+  MissionRunOptions opt;
+  opt.fleet_file = data(mission);
+  opt.out_dir = scratch(fs::path(mission).stem().string() + "-" + fs::path(world).stem().string());
+  opt.seed = 3;
+  opt.sim_limit_s = 240;
+  opt.restart = restart;
+  auto r = run_mission(*w, opt);
+  EXPECT_TRUE(r.ok()) << r.error();
+  return {r.ok() ? r.value() : MissionRunResult{}, opt.out_dir};
+}
+
+std::vector<nlohmann::json> transitions(const fs::path& log) {
+  std::vector<nlohmann::json> out;
+  std::ifstream in(log);
+  for (std::string line; std::getline(in, line);) {
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_object() && j.value("type", "") == "transition") out.push_back(j);
+  }
+  return out;
+}
+
+// Horizontal distance of the vehicle from its home at the end (truth).
+double last_distance_from_home_m(const fs::path& csv, const std::string& vehicle, double home_n,
+                                 double home_e) {
+  std::ifstream in(csv);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.find("," + vehicle + ",") != std::string::npos) last = line;
+  std::stringstream ss(last);
+  std::vector<std::string> f;
+  for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+  if (f.size() < 4) return 1e9;
+  return std::hypot(std::stod(f[2]) - home_n, std::stod(f[3]) - home_e);
+}
+
+void expect_safe_at_home(const Flown& f, const std::string& vehicle) {
+  ASSERT_EQ(f.result.vehicles.size(), 1u);
+  const VehicleOutcome& v = f.result.vehicles[0];
+  EXPECT_FALSE(f.result.hang) << f.result.hang_reason;
+  EXPECT_EQ(v.final_state, "DONE");
+  EXPECT_TRUE(v.at_rest);
+  EXPECT_LT(v.max_tilt_deg, 35.0);  // never lost control
+  EXPECT_LT(last_distance_from_home_m(f.dir / "trajectory.csv", vehicle, 2.456, 1.0), 2.5);
+}
+
+TEST(HilMission, ShortMissionLandsOnTheBeamAndReturnsHome) {
+  const Flown f = fly("test-one.yaml", "test-world.yaml");
+  expect_safe_at_home(f, "test-one");
+  const LocationTruth& l1 = f.result.vehicles[0].locations.at(0);
+  EXPECT_EQ(l1.result, "landed");
+  EXPECT_TRUE(l1.on_structure);
+  ASSERT_TRUE(l1.landing_error_m);
+  EXPECT_LT(*l1.landing_error_m, 0.05);
+  ASSERT_TRUE(l1.sensor_along_m);
+  EXPECT_NEAR(*l1.sensor_along_m, 0.45625, 0.05);
+  EXPECT_GT(f.result.frames_rendered, 50u);
+  // The modal analysis reads the true position of the landed sensor.
+  std::ostringstream modal;
+  auto w = load_world_file(data("test-world.yaml"));
+  write_modal_positions(*w, f.result, modal);
+  const auto j = nlohmann::json::parse(modal.str());
+  EXPECT_EQ(j.value("event", ""), "landed");
+  EXPECT_EQ(j.value("location", 0), 1);
+}
+
+TEST(HilMission, MissingPadIsSkippedAndTheMissionContinues) {
+  const Flown f = fly("test-short.yaml", "test-world-no-l1.yaml");
+  expect_safe_at_home(f, "test-short");
+  const auto& locs = f.result.vehicles[0].locations;
+  EXPECT_EQ(locs.at(0).result, "skipped");
+  EXPECT_NE(locs.at(0).reason.find("not found"), std::string::npos) << locs.at(0).reason;
+  EXPECT_EQ(locs.at(1).result, "landed");
+  EXPECT_TRUE(locs.at(1).on_structure);
+}
+
+TEST(HilMission, PadOccludedInDescentIsRetriedThenSkipped) {
+  const Flown f = fly("test-short.yaml", "test-world-occluded.yaml");
+  expect_safe_at_home(f, "test-short");
+  const auto& locs = f.result.vehicles[0].locations;
+  EXPECT_EQ(locs.at(0).result, "skipped");
+  EXPECT_EQ(locs.at(0).landing_attempts, 2);  // land_retries: 1
+  int reacquires = 0;
+  for (const auto& t : transitions(f.dir / "test-short.jsonl"))
+    reacquires += t.value("to", "") == "REACQUIRE" && t.value("location", "") == "L1";
+  EXPECT_GE(reacquires, 1);
+  EXPECT_EQ(locs.at(1).result, "landed");
+}
+
+TEST(HilMission, BatteryReserveReachedMidMissionReturnsHome) {
+  const Flown f = fly("test-battery.yaml", "test-world.yaml");
+  expect_safe_at_home(f, "test-battery");
+  bool battery_rtl = false;
+  for (const auto& t : transitions(f.dir / "test-battery.jsonl"))
+    battery_rtl |= t.value("to", "") == "RETURN_HOME" &&
+                   t.value("event", "").find("below reserve") != std::string::npos;
+  EXPECT_TRUE(battery_rtl);
+  EXPECT_NE(f.result.vehicles[0].locations.at(1).result, "landed");
+}
+
+TEST(HilMission, CompanionRestartInFlightResumesTheMission) {
+  const Flown f = fly("test-resume.yaml", "test-world.yaml",
+                      MissionRunOptions::Restart{"test-resume", "left L1", 1.0, 2.0});
+  expect_safe_at_home(f, "test-resume");
+  const VehicleOutcome& v = f.result.vehicles[0];
+  EXPECT_EQ(v.restarts, 1);
+  EXPECT_EQ(v.locations.at(1).result, "landed");
+  EXPECT_TRUE(v.locations.at(1).on_structure);
+}
+
+TEST(HilMission, CompanionRestartInFlightReturnsHomeWhenConfigured) {
+  const Flown f = fly("test-short.yaml", "test-world.yaml",
+                      MissionRunOptions::Restart{"test-short", "left L1", 1.0, 2.0});
+  expect_safe_at_home(f, "test-short");
+  const VehicleOutcome& v = f.result.vehicles[0];
+  EXPECT_EQ(v.restarts, 1);
+  EXPECT_NE(v.locations.at(1).result, "landed");
+  bool restart_rtl = false;
+  for (const auto& t : transitions(f.dir / "test-short.jsonl"))
+    restart_rtl |= t.value("to", "") == "RETURN_HOME" &&
+                   t.value("event", "").find("restarted") != std::string::npos;
+  EXPECT_TRUE(restart_rtl);
+}
+
+TEST(HilMissionWorld, FileErrorsNameFileLineAndKey) {
+  const auto w = parse_world(
+      "name: x\nconditions: nowhere.yaml\nstructure: {origin_ned_m: [0, 0], length_m: -1, "
+      "width_m: 0.3, colour: red}\npads: []\n",
+      "w.yaml", ".");
+  ASSERT_FALSE(w.ok());
+  EXPECT_NE(w.error().find("w.yaml:2: conditions:"), std::string::npos) << w.error();
+  EXPECT_NE(w.error().find("structure.origin_ned_m: expected [north, east, down]"),
+            std::string::npos);
+  EXPECT_NE(w.error().find("structure.length_m: -1 is outside"), std::string::npos);
+  EXPECT_NE(w.error().find("structure.colour: unknown key"), std::string::npos);
+  EXPECT_NE(w.error().find("pads: expected a list of pads"), std::string::npos);
+}
+
+TEST(HilMissionWorld, TerrainPutsTheBeamUnderEachVehiclesOwnFrame) {
+  WorldStructure s;
+  s.origin_site_ned_m = {2.0, 0.0, -3.0};
+  s.length_m = 1.825;
+  s.width_m = 0.305;
+  const sim::Terrain t = terrain_in_frame(s, {0.0, -1.5, 0.0});
+  EXPECT_DOUBLE_EQ(t.surface_down_m(2.9125, 1.5), -3.0);  // beam centre, seen from east -1.5
+  EXPECT_DOUBLE_EQ(t.surface_down_m(2.9125, 1.2), 0.0);   // beside it: the ground
+  EXPECT_DOUBLE_EQ(t.surface_down_m(1.9, 1.5), 0.0);      // before the first support
+}
+
+}  // namespace
+}  // namespace perch::hil
