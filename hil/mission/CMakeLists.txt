@@ -5,7 +5,9 @@
 # hil/ sub-folders are added in name order: render, sim and realtime come
 # later, so they are tested by folder, not by target.
 if(NOT TARGET perch::firmware OR NOT TARGET perch::companion_service
-   OR NOT EXISTS ${PERCH_SOURCE_DIR}/hil/render/CMakeLists.txt)
+   OR NOT TARGET perch::companion_camera
+   OR NOT EXISTS ${PERCH_SOURCE_DIR}/hil/render/CMakeLists.txt
+   OR NOT EXISTS ${PERCH_SOURCE_DIR}/hil/realtime/CMakeLists.txt)
   return()
 endif()
 find_package(yaml-cpp REQUIRED)
@@ -25,11 +27,23 @@ target_link_libraries(perch_hil_mission
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 perch_target_warnings(perch_hil_mission)
 
+# Real time over a pty with the real perch-companion: hil/realtime's pty,
+# child process and frame streamer.
+add_library(perch_hil_mission_realtime STATIC src/realtime_mission.cpp)
+add_library(perch::hil_mission_realtime ALIAS perch_hil_mission_realtime)
+target_link_libraries(perch_hil_mission_realtime
+  PUBLIC perch::hil_mission perch::hil_realtime PRIVATE nlohmann_json::nlohmann_json)
+perch_target_warnings(perch_hil_mission_realtime)
+
 add_executable(perch-hil-mission src/perch_hil_mission.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(perch-hil-mission PRIVATE perch::hil_mission nlohmann_json::nlohmann_json
-                      Threads::Threads)
+target_link_libraries(perch-hil-mission PRIVATE perch::hil_mission perch::hil_mission_realtime
+                      nlohmann_json::nlohmann_json Threads::Threads)
 perch_target_warnings(perch-hil-mission)
+# --realtime starts the perch-companion next to it in bin/.
+if(TARGET perch-companion)
+  add_dependencies(perch-hil-mission perch-companion)
+endif()
 # The plotting script sits next to the program that calls it.
 configure_file(plots/perch-hil-mission-plots.py ${CMAKE_BINARY_DIR}/bin/perch-hil-mission-plots.py
                COPYONLY)

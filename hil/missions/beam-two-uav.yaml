@@ -13,9 +13,12 @@ defaults:
   search_height_m: 5.0
   approach_height_m: 1.0
   speeds: {transit_mps: 1.0, search_mps: 0.4, approach_mps: 0.25}
-  search: {pattern: expanding_square, half_width_m: 0.6, lane_spacing_m: 0.4}
+  # GPS-grade navigation (1 m bias, 1-sigma; the HIL world's conditions): a
+  # pad may lie 2 m from where the vehicle believes it is, so the square
+  # covers +-1.5 m plus the camera footprint (2.3 m x 1.7 m at 2 m).
+  search: {pattern: expanding_square, half_width_m: 1.5, lane_spacing_m: 0.6}
   detections_to_confirm: 3
-  time_limits_s: {preflight: 30, arm: 15, takeoff: 20, transit: 30, search: 45, approach: 20,
+  time_limits_s: {preflight: 30, arm: 15, takeoff: 20, transit: 30, search: 90, approach: 20,
                   align_yaw: 15, land: 40, return_home: 60, link_hold: 5, wait_event: 300}
   tolerances: {waypoint_m: 0.2, altitude_m: 0.2, hover_m: 0.10, yaw_deg: 5, settle_s: 1.0}
   failsafe: {location_failed: next_location, finish: return_home, land_retries: 2,

@@ -64,7 +64,8 @@ SampleStats stats_of(std::vector<double> v) {
   s.p95 = q(0.95);
   s.max = v.back();
   double sum = 0;
-  for (double x : v) sum += x;
+  for (double x : v)
+    sum += x;
   s.mean = sum / static_cast<double>(v.size());
   return s;
 }
@@ -117,11 +118,76 @@ nlohmann::json to_json(const MissionRunResult& r) {
   return j;
 }
 
+namespace {
+
+std::optional<double> opt_number(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number()) return std::nullopt;
+  return it->get<double>();
+}
+
+}  // namespace
+
+companion::Expected<MissionRunResult> run_from_json(const nlohmann::json& j) {
+  try {
+    MissionRunResult r;
+    r.run = j.at("run").get<std::uint32_t>();
+    r.seed = j.at("seed").get<std::uint64_t>();
+    r.finished = j.at("finished").get<bool>();
+    r.hang = j.at("hang").get<bool>();
+    r.hang_reason = j.at("hang_reason").get<std::string>();
+    r.sim_time_s = j.at("sim_time_s").get<double>();
+    r.wall_time_s = j.at("wall_time_s").get<double>();
+    r.cpu_s = j.at("cpu_s").get<double>();
+    r.frames_rendered = j.at("frames_rendered").get<std::uint64_t>();
+    for (const nlohmann::json& v : j.at("vehicles")) {
+      VehicleOutcome o;
+      o.name = v.at("name").get<std::string>();
+      o.finished = v.at("finished").get<bool>();
+      o.final_state = v.at("final_state").get<std::string>();
+      o.abort_reason = v.at("abort_reason").get<std::string>();
+      o.duration_s = v.at("duration_s").get<double>();
+      o.battery_start_pct = v.at("battery_start_pct").get<double>();
+      o.battery_end_pct = v.at("battery_end_pct").get<double>();
+      o.at_rest = v.at("at_rest").get<bool>();
+      o.max_tilt_deg = v.at("max_tilt_deg").get<double>();
+      o.restarts = v.at("restarts").get<int>();
+      for (const nlohmann::json& l : v.at("locations")) {
+        LocationTruth t;
+        t.name = l.at("name").get<std::string>();
+        t.action = l.at("action").get<std::string>();
+        t.result = l.at("result").get<std::string>();
+        t.reason = l.at("reason").get<std::string>();
+        t.landing_attempts = l.at("landing_attempts").get<int>();
+        t.landing_error_m = opt_number(l, "landing_error_m");
+        t.landing_error_n_m = opt_number(l, "landing_error_n_m");
+        t.landing_error_e_m = opt_number(l, "landing_error_e_m");
+        t.on_structure = l.at("on_structure").get<bool>();
+        t.sensor_along_m = opt_number(l, "sensor_along_m");
+        t.registered_vehicle = l.at("registered_vehicle").get<std::string>();
+        t.registration_error_m = opt_number(l, "registration_error_m");
+        t.registered_along_m = opt_number(l, "registered_along_m");
+        t.true_along_m = opt_number(l, "true_along_m");
+        t.time_to_land_s = opt_number(l, "time_to_land_s");
+        t.time_on_location_s = opt_number(l, "time_on_location_s");
+        t.battery_used_pct = opt_number(l, "battery_used_pct");
+        o.locations.push_back(t);
+      }
+      r.vehicles.push_back(o);
+    }
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    return companion::make_error(std::string("run record: ") + e.what());
+  }
+}
+
 nlohmann::json to_json(const WorldConfig& w) {
   auto v3 = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
   nlohmann::json pads = nlohmann::json::array();
   for (const WorldPad& p : w.pads)
-    pads.push_back({{"name", p.name}, {"pos_ned_m", v3(p.pos_site_ned_m)}, {"yaw_deg", p.yaw_rad * 180 / M_PI}});
+    pads.push_back({{"name", p.name},
+                    {"pos_ned_m", v3(p.pos_site_ned_m)},
+                    {"yaw_deg", p.yaw_rad * 180 / M_PI}});
   return {{"name", w.name},
           {"structure",
            {{"name", w.structure.name},
@@ -141,7 +207,8 @@ bool MissionCampaignSummary::pass() const {
   return true;
 }
 
-MissionCampaignSummary summarize_missions(const std::string& mission, const std::vector<MissionRunResult>& runs) {
+MissionCampaignSummary summarize_missions(const std::string& mission,
+                                          const std::vector<MissionRunResult>& runs) {
   MissionCampaignSummary s;
   s.mission = mission;
   s.runs = runs.size();
@@ -266,25 +333,28 @@ std::string summary_table(const MissionCampaignSummary& s) {
                 "reg_cm p50/max", "land_s p50", "on_loc_s p50", "battery_%");
   o << line;
   for (const LocationCampaignStats& l : s.locations) {
-    std::snprintf(line, sizeof line, "%-8s %-4s %-9s %3zu/%-2zu %6zu %6zu %14s %14s %12s %12s %12s\n",
+    std::snprintf(line, sizeof line,
+                  "%-8s %-4s %-9s %3zu/%-2zu %6zu %6zu %14s %14s %12s %12s %12s\n",
                   l.vehicle.c_str(), l.location.c_str(), l.action.c_str(), l.landed, l.runs,
                   l.registered, l.skipped, p50_max(l.landing_error_m, 100).c_str(),
                   p50_max(l.registration_error_m, 100).c_str(), p50(l.time_to_land_s).c_str(),
                   p50(l.time_on_location_s).c_str(), p50(l.battery_used_pct).c_str());
     o << line;
   }
-  std::snprintf(line, sizeof line,
-                "runs %zu, finished %zu, hangs %zu; landings %zu (on the structure %zu, within 5 cm "
-                "%zu); registrations %zu (within 2 cm %zu); mission time p50 %.1f s, max %.1f s; "
-                "CPU p50 %.1f s per run: %s\n",
-                s.runs, s.finished, s.hangs, s.landings, s.landings_on_structure,
-                s.landings_within_5cm, s.registrations, s.registrations_within_2cm,
-                s.mission_time_s.p50, s.mission_time_s.max, s.cpu_s.p50, s.pass() ? "PASS" : "FAIL");
+  std::snprintf(
+      line, sizeof line,
+      "runs %zu, finished %zu, hangs %zu; landings %zu (on the structure %zu, within 5 cm "
+      "%zu); registrations %zu (within 2 cm %zu); mission time p50 %.1f s, max %.1f s; "
+      "CPU p50 %.1f s per run: %s\n",
+      s.runs, s.finished, s.hangs, s.landings, s.landings_on_structure, s.landings_within_5cm,
+      s.registrations, s.registrations_within_2cm, s.mission_time_s.p50, s.mission_time_s.max,
+      s.cpu_s.p50, s.pass() ? "PASS" : "FAIL");
   o << line;
   return o.str();
 }
 
-void write_modal_positions(const WorldConfig& world, const MissionRunResult& run, std::ostream& out) {
+void write_modal_positions(const WorldConfig& world, const MissionRunResult& run,
+                           std::ostream& out) {
   for (const VehicleOutcome& v : run.vehicles) {
     for (const LocationTruth& l : v.locations) {
       if (l.result == "landed" && l.on_structure && l.sensor_along_m) {

@@ -180,7 +180,8 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
   std::vector<std::unique_ptr<Slot>> slots;
   std::vector<Slot*> slot_ptrs;
   for (size_t i = 0; i < specs.size(); ++i) {
-    auto s = std::make_unique<Slot>(static_cast<uint64_t>(opt.link_latency_s * 1e6), result.seed, i);
+    auto s =
+        std::make_unique<Slot>(static_cast<uint64_t>(opt.link_latency_s * 1e6), result.seed, i);
     s->name = specs[i].name;
     s->vehicle = &world.vehicle(i);
     s->clock_offset_us = 1'000'000 * static_cast<int64_t>(i + 1) + 12'345;
@@ -230,7 +231,8 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
       break;
     }
     if (opt.wall_limit_s > 0 && (now & 0x3FFFF) < world.tick_us()) {
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_t0).count();
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_t0).count();
       if (wall > opt.wall_limit_s) {
         result.hang = true;
         result.hang_reason = "wall-clock limit " + std::to_string(opt.wall_limit_s) + " s";
@@ -290,10 +292,11 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
               render::camera_pose(s->vehicle->site_from_body(), s->config.mount);
           DelayedFrame df;
           df.capture_us = now;
-          df.gray = renderer.render(world.scene_for(vi, cam),
-                                    cam, render::Imaging{}, result.seed * 7919ULL + s->frame_index++);
-          const double lat_s = std::max(
-              0.005, cond.camera.latency_mean_ms * 1e-3 + cond.camera.latency_std_ms * 1e-3 * s->rng.normal());
+          df.gray = renderer.render(world.scene_for(vi, cam), cam, render::Imaging{},
+                                    result.seed * 7919ULL + s->frame_index++);
+          const double lat_s =
+              std::max(0.005, cond.camera.latency_mean_ms * 1e-3 +
+                                  cond.camera.latency_std_ms * 1e-3 * s->rng.normal());
           df.due_us = now + static_cast<uint64_t>(lat_s * 1e6);
           s->frames.push(std::move(df));
           ++result.frames_rendered;
@@ -315,12 +318,14 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
     }
     if (after >= next_csv_us) {
       next_csv_us = after + csv_every_us;
-      for (const Slot* s : slot_ptrs) write_csv_row(csv, after * 1e-6, *s);
+      for (const Slot* s : slot_ptrs)
+        write_csv_row(csv, after * 1e-6, *s);
     }
     if (opt.progress && after >= next_progress_us) {
       next_progress_us = after + 1'000'000;
       MissionRunOptions::Progress p{after * 1e-6, {}};
-      for (const Slot* s : slot_ptrs) p.states.push_back(state_line(*s));
+      for (const Slot* s : slot_ptrs)
+        p.states.push_back(state_line(*s));
       opt.progress(p);
     }
   }
@@ -339,8 +344,9 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
     if (!s->companion) continue;
     std::vector<std::optional<float>> errors;
     for (const LocationTruth& lt : o.locations)
-      errors.push_back(lt.landing_error_m ? std::optional<float>(static_cast<float>(*lt.landing_error_m))
-                                          : std::nullopt);
+      errors.push_back(lt.landing_error_m
+                           ? std::optional<float>(static_cast<float>(*lt.landing_error_m))
+                           : std::nullopt);
     o.summary = s->companion->finish(s->companion_now(world.time_us()), errors);
     o.finished = s->companion->finished();
     o.final_state = o.summary.final_state;
@@ -364,7 +370,8 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
     result.vehicles.push_back(o);
   }
   result.sim_time_s = world.time_us() * 1e-6;
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_t0).count();
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_t0).count();
   result.cpu_s = thread_cpu_s() - cpu_t0;
   return result;
 }

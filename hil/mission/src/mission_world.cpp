@@ -8,7 +8,8 @@ namespace {
 // Body z of the feet: the plane the vehicle stands on.
 double feet_z_body_m(const sim::Airframe& a) {
   double z = 0;
-  for (const Eigen::Vector3d& f : a.contact.feet_body_m) z = std::max(z, f.z());
+  for (const Eigen::Vector3d& f : a.contact.feet_body_m)
+    z = std::max(z, f.z());
   return z;
 }
 
@@ -107,15 +108,18 @@ MissionWorld::MissionWorld(WorldConfig config, const std::vector<WorldVehicleSpe
     c.initial = sim::Vehicle::resting(c.airframe, c.terrain, 0.0, 0.0, v.yaw_rad);
     vehicles_.push_back(std::make_unique<WorldVehicle>(v, c, fc_params(config_.conditions)));
   }
-  for (const WorldPad& p : config_.pads) static_scene_.pads.push_back({p.layout, p.site_from_pad(), 0.02});
+  for (const WorldPad& p : config_.pads)
+    static_scene_.pads.push_back({p.layout, p.site_from_pad(), 0.02});
   static_scene_.ground.seed = seed;
 }
 
 void MissionWorld::step() {
-  for (auto& v : vehicles_) v->step();
+  for (auto& v : vehicles_)
+    v->step();
 }
 
-render::Scene MissionWorld::scene_for(std::size_t i, const Eigen::Isometry3d& site_from_camera) const {
+render::Scene MissionWorld::scene_for(std::size_t i,
+                                      const Eigen::Isometry3d& site_from_camera) const {
   render::Scene scene = static_scene_;
   if (!config_.occlusions.empty()) {
     std::vector<render::PadPlacement> shown;

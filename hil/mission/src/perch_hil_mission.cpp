@@ -5,6 +5,10 @@
 //   perch-hil mission --mission FILE [--world FILE] [--runs N] [--seed S]
 //       [--jobs J] [--out DIR] [--sim-limit-s T] [--wall-limit-s T]
 //       [--restart VEHICLE[@EVENT]:AT_S[:DOWN_S]] [--supersample K] [--no-plots]
+//       [--realtime]
+//   perch-hil mission --mission FILE --report DIR [--report DIR...] [--out DIR]
+//       (summary, table and plots from the run_*/truth.json of earlier runs,
+//       e.g. of a campaign stopped early or split over several processes)
 //
 // Writes DIR/run_NNN/{VEHICLE.jsonl, VEHICLE.console.txt, trajectory.csv,
 // truth.json, modal_positions.jsonl}, DIR/summary.json, the table on
@@ -12,6 +16,7 @@
 // passes (README.md), 1 otherwise, 2 on bad arguments or files.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -25,6 +30,7 @@
 
 #include "perch/hil/mission_report.hpp"
 #include "perch/hil/mission_runner.hpp"
+#include "perch/hil/realtime_mission.hpp"
 
 namespace fs = std::filesystem;
 using namespace perch::hil;
@@ -33,11 +39,15 @@ namespace {
 
 int usage(const char* why) {
   if (why) std::fprintf(stderr, "perch-hil-mission: %s\n", why);
-  std::fprintf(why ? stderr : stdout,
-               "usage: perch-hil mission --mission FILE [--world FILE] [--runs N] [--seed S]\n"
-               "           [--jobs J] [--out DIR] [--sim-limit-s T] [--wall-limit-s T]\n"
-               "           [--restart VEHICLE[@EVENT]:AT_S[:DOWN_S]] [--supersample K] [--no-plots]\n"
-               "  --world defaults to beam-world.yaml beside the mission file.\n");
+  std::fprintf(
+      why ? stderr : stdout,
+      "usage: perch-hil mission --mission FILE [--world FILE] [--runs N] [--seed S]\n"
+      "           [--jobs J] [--out DIR] [--sim-limit-s T] [--wall-limit-s T]\n"
+      "           [--restart VEHICLE[@EVENT]:AT_S[:DOWN_S]] [--supersample K] [--no-plots]\n"
+      "           [--realtime]   one vehicle, real perch-companion over a pty\n"
+      "       perch-hil mission --mission FILE --report DIR [--report DIR...] [--out DIR]\n"
+      "           the table, summary.json and plots of runs already flown\n"
+      "  --world defaults to beam-world.yaml beside the mission file.\n");
   return why ? 2 : 0;
 }
 
@@ -53,6 +63,70 @@ bool parse_number(const std::string& s, double* out) {
   return !s.empty() && end && *end == '\0';
 }
 
+// Summary JSON, table on stdout, plots; exit status 0 when the campaign passes.
+int report(const std::string& name, const std::string& mission_file, const std::string& world_file,
+           const WorldConfig& world, uint64_t seed, unsigned jobs,
+           const std::vector<MissionRunResult>& results, const std::string& out_dir, bool plots) {
+  const MissionCampaignSummary sum = summarize_missions(name, results);
+  {
+    nlohmann::json j = to_json(sum);
+    j["mission_file"] = mission_file;
+    j["world_file"] = world_file;
+    j["seed"] = seed;
+    j["jobs"] = jobs;
+    j["world"] = to_json(world);
+    nlohmann::json rs = nlohmann::json::array();
+    for (const MissionRunResult& r : results)
+      rs.push_back(to_json(r));
+    j["run_results"] = rs;
+    std::ofstream f(fs::path(out_dir) / "summary.json");
+    f << j.dump(2) << '\n';
+  }
+  std::printf("%s", summary_table(sum).c_str());
+  if (plots) {
+    const fs::path script = self_dir() / "perch-hil-mission-plots.py";
+    const char* python = access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+    const std::string cmd =
+        std::string(python) + " '" + script.string() + "' '" + out_dir + "' '" + world_file + "'";
+    if (std::system(cmd.c_str()) != 0)
+      std::fprintf(stderr, "perch-hil-mission: plotting failed (%s)\n", cmd.c_str());
+  }
+  return sum.pass() ? 0 : 1;
+}
+
+// The runs of earlier campaigns: DIR/run_*/truth.json, copied into out_dir
+// when it is another directory (so that the plots find them).
+perch::companion::Status read_runs(const std::vector<std::string>& dirs, const fs::path& out_dir,
+                                   std::vector<MissionRunResult>* results) {
+  for (const std::string& d : dirs) {
+    std::error_code ec;
+    std::vector<fs::path> run_dirs;
+    for (const auto& e : fs::directory_iterator(d, ec))
+      if (e.is_directory() && e.path().filename().string().rfind("run_", 0) == 0 &&
+          fs::exists(e.path() / "truth.json"))
+        run_dirs.push_back(e.path());
+    if (ec) return perch::companion::make_error(d + ": " + ec.message());
+    std::sort(run_dirs.begin(), run_dirs.end());
+    for (const fs::path& rd : run_dirs) {
+      std::ifstream f(rd / "truth.json");
+      const auto j = nlohmann::json::parse(f, nullptr, false);
+      auto r = run_from_json(j);
+      if (!r) return perch::companion::make_error((rd / "truth.json").string() + ": " + r.error());
+      results->push_back(std::move(r).value());
+      const fs::path target = out_dir / rd.filename();
+      if (!fs::equivalent(rd.parent_path(), out_dir, ec)) {
+        fs::create_directories(target, ec);
+        for (const char* file : {"truth.json", "trajectory.csv", "modal_positions.jsonl"})
+          if (fs::exists(rd / file))
+            fs::copy_file(rd / file, target / file, fs::copy_options::overwrite_existing, ec);
+      }
+    }
+  }
+  if (results->empty())
+    return perch::companion::make_error("no run_*/truth.json in the --report folders");
+  return perch::companion::ok_status();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -60,6 +134,8 @@ int main(int argc, char** argv) {
   unsigned runs = 1, jobs = 1;
   double seed = 1;
   bool plots = true;
+  bool realtime = false;
+  std::vector<std::string> report_dirs;
   MissionRunOptions base;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -74,8 +150,8 @@ int main(int argc, char** argv) {
       const std::string v = value();
       double x = 0;
       if (!parse_number(v, &x) || x < lo || x > hi) {
-        std::fprintf(stderr, "perch-hil-mission: %s: '%s' is not a number in [%g, %g]\n",
-                     a.c_str(), v.c_str(), lo, hi);
+        std::fprintf(stderr, "perch-hil-mission: %s: '%s' is not a number in [%g, %g]\n", a.c_str(),
+                     v.c_str(), lo, hi);
         std::exit(2);
       }
       return x;
@@ -99,6 +175,10 @@ int main(int argc, char** argv) {
       base.wall_limit_s = number(0, 1e6);
     } else if (a == "--supersample") {
       base.supersample = static_cast<int>(number(1, 4));
+    } else if (a == "--report") {
+      report_dirs.push_back(value());
+    } else if (a == "--realtime") {
+      realtime = true;
     } else if (a == "--no-plots") {
       plots = false;
     } else if (a == "--restart") {
@@ -108,14 +188,16 @@ int main(int argc, char** argv) {
       const size_t at_sign = v.find('@');
       if (at_sign != std::string::npos) {
         const size_t colon = v.find(':', at_sign);
-        r.after_event = v.substr(at_sign + 1, colon == std::string::npos ? colon : colon - at_sign - 1);
+        r.after_event =
+            v.substr(at_sign + 1, colon == std::string::npos ? colon : colon - at_sign - 1);
         v.erase(at_sign, colon == std::string::npos ? colon : colon - at_sign);
       }
       const size_t c1 = v.find(':');
       const size_t c2 = c1 == std::string::npos ? c1 : v.find(':', c1 + 1);
       double at = 0, down = r.down_s;
       if (c1 == std::string::npos || c1 == 0 ||
-          !parse_number(v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1), &at) ||
+          !parse_number(v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1),
+                        &at) ||
           (c2 != std::string::npos && !parse_number(v.substr(c2 + 1), &down)) || at < 0 || down < 0)
         return usage("--restart: expected VEHICLE[@EVENT]:AT_S[:DOWN_S], e.g. 'uav1@left L1:3:2'");
       r.vehicle = v.substr(0, c1);
@@ -127,6 +209,8 @@ int main(int argc, char** argv) {
     }
   }
   if (mission_file.empty()) return usage("--mission FILE is required");
+  if (realtime && (jobs > 1 || base.restart))
+    return usage("--realtime runs one job and no --restart (kill the companion yourself)");
   if (world_file.empty())
     world_file = (fs::path(mission_file).parent_path() / "beam-world.yaml").string();
   const auto world = load_world_file(world_file);
@@ -143,7 +227,17 @@ int main(int argc, char** argv) {
   }
   const std::string name = fs::path(mission_file).stem().string();
 
-  std::vector<MissionRunResult> results(runs);
+  std::vector<MissionRunResult> results;
+  if (!report_dirs.empty()) {
+    if (auto st = read_runs(report_dirs, fs::path(out_dir), &results); !st) {
+      std::fprintf(stderr, "perch-hil-mission: %s\n", st.error().c_str());
+      return 2;
+    }
+    runs = static_cast<unsigned>(results.size());
+    return report(name, mission_file, world_file, *world, static_cast<uint64_t>(seed), jobs,
+                  results, out_dir, plots);
+  }
+  results.resize(runs);
   std::vector<std::string> errors(runs);
   std::atomic<unsigned> next{0}, done{0}, hangs{0};
   std::mutex io;
@@ -174,13 +268,17 @@ int main(int argc, char** argv) {
         char head[48];
         std::snprintf(head, sizeof head, "run %u %6.1f s", i, p.sim_s);
         last_state = head;
-        for (const std::string& s : p.states) last_state += " " + s;
+        for (const std::string& s : p.states)
+          last_state += " " + s;
         const auto now = std::chrono::steady_clock::now();
         if (now - last_print < std::chrono::milliseconds(500)) return;
         last_print = now;
         progress();
       };
-      auto r = run_mission(*world, opt);
+      auto r = realtime
+                   ? run_mission_realtime(
+                         *world, opt, {(self_dir() / "perch-companion").string(), opt.supersample})
+                   : run_mission(*world, opt);
       if (!r) {
         errors[i] = r.error();
         ++done;
@@ -201,8 +299,10 @@ int main(int argc, char** argv) {
   };
   progress();
   std::vector<std::thread> pool;
-  for (unsigned j = 0; j < std::min(jobs, runs); ++j) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  for (unsigned j = 0; j < std::min(jobs, runs); ++j)
+    pool.emplace_back(worker);
+  for (std::thread& t : pool)
+    t.join();
   std::fprintf(stderr, "\n");
   for (const std::string& e : errors) {
     if (!e.empty()) {
@@ -211,28 +311,6 @@ int main(int argc, char** argv) {
     }
   }
 
-  const MissionCampaignSummary sum = summarize_missions(name, results);
-  {
-    nlohmann::json j = to_json(sum);
-    j["mission_file"] = mission_file;
-    j["world_file"] = world_file;
-    j["seed"] = static_cast<uint64_t>(seed);
-    j["jobs"] = jobs;
-    j["world"] = to_json(*world);
-    nlohmann::json rs = nlohmann::json::array();
-    for (const MissionRunResult& r : results) rs.push_back(to_json(r));
-    j["run_results"] = rs;
-    std::ofstream f(fs::path(out_dir) / "summary.json");
-    f << j.dump(2) << '\n';
-  }
-  std::printf("%s", summary_table(sum).c_str());
-  if (plots) {
-    const fs::path script = self_dir() / "perch-hil-mission-plots.py";
-    const char* python = access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
-    const std::string cmd = std::string(python) + " '" + script.string() + "' '" + out_dir +
-                            "' '" + world_file + "'";
-    if (std::system(cmd.c_str()) != 0)
-      std::fprintf(stderr, "perch-hil-mission: plotting failed (%s)\n", cmd.c_str());
-  }
-  return sum.pass() ? 0 : 1;
+  return report(name, mission_file, world_file, *world, static_cast<uint64_t>(seed), jobs, results,
+                out_dir, plots);
 }

@@ -22,7 +22,8 @@ std::string join_path(const std::string& base, const std::string& p) {
 
 class Reader {
  public:
-  Reader(std::string file, std::vector<std::string>& errors) : file_(std::move(file)), errors_(errors) {}
+  Reader(std::string file, std::vector<std::string>& errors)
+      : file_(std::move(file)), errors_(errors) {}
 
   void error(const YAML::Node& at, const std::string& key, const std::string& problem) {
     std::ostringstream s;
@@ -180,7 +181,8 @@ companion::Expected<WorldConfig> parse_world(const std::string& yaml_text, const
     w.structure.origin_site_ned_m =
         rd.vec3(st, "origin_ned_m", "structure.", true, Eigen::Vector3d::Zero());
     if (w.structure.origin_site_ned_m.z() > 0)
-      rd.error(st["origin_ned_m"], "structure.origin_ned_m", "down must be <= 0 (above the ground)");
+      rd.error(st["origin_ned_m"], "structure.origin_ned_m",
+               "down must be <= 0 (above the ground)");
     w.structure.yaw_rad = rd.number(st, "yaw_deg", "structure.", false, 0, -360, 360) * kDeg;
     w.structure.length_m = rd.number(st, "length_m", "structure.", true, 1, 0.05, 100);
     w.structure.width_m = rd.number(st, "width_m", "structure.", true, 0.3, 0.05, 100);
@@ -216,7 +218,8 @@ companion::Expected<WorldConfig> parse_world(const std::string& yaml_text, const
           wp.layout = *layout;
           for (const companion::PadTag& t : wp.layout.tags)
             if (!ids.insert(t.id).second)
-              rd.error(p["pad"], path + "pad", "tag id " + std::to_string(t.id) + " is on two pads");
+              rd.error(p["pad"], path + "pad",
+                       "tag id " + std::to_string(t.id) + " is on two pads");
         }
       }
       w.pads.push_back(std::move(wp));
@@ -246,13 +249,15 @@ companion::Expected<WorldConfig> parse_world(const std::string& yaml_text, const
       if (nav["pos_h_sigma_m"])
         w.navigation.pos_h_sigma_m = rd.number(nav, "pos_h_sigma_m", "navigation.", true, 1, 0, 10);
       if (nav["pos_v_sigma_m"])
-        w.navigation.pos_v_sigma_m = rd.number(nav, "pos_v_sigma_m", "navigation.", true, 0.3, 0, 10);
+        w.navigation.pos_v_sigma_m =
+            rd.number(nav, "pos_v_sigma_m", "navigation.", true, 0.3, 0, 10);
     }
   }
 
   if (!errors.empty()) {
     std::string all;
-    for (const std::string& e : errors) all += (all.empty() ? "" : "\n") + e;
+    for (const std::string& e : errors)
+      all += (all.empty() ? "" : "\n") + e;
     return companion::make_error(all);
   }
   return w;

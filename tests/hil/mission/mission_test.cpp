@@ -70,7 +70,8 @@ double last_distance_from_home_m(const fs::path& csv, const std::string& vehicle
     if (line.find("," + vehicle + ",") != std::string::npos) last = line;
   std::stringstream ss(last);
   std::vector<std::string> f;
-  for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+  for (std::string c; std::getline(ss, c, ',');)
+    f.push_back(c);
   if (f.size() < 4) return 1e9;
   return std::hypot(std::stod(f[2]) - home_n, std::stod(f[3]) - home_e);
 }

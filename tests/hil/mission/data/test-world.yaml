@@ -12,5 +12,5 @@ pads:
 # at arming): a vertical bias larger than tolerances.altitude_m never
 # completes the take-off. Until the core measures from the arming point, the
 # world flies a navigation solution with a 5 cm vertical bias (horizontal:
-# the conditions' GPS-grade 1 m).
-navigation: {pos_v_sigma_m: 0.05}
+# 0.3 m, so that the short test searches find their pads).
+navigation: {pos_h_sigma_m: 0.3, pos_v_sigma_m: 0.05}

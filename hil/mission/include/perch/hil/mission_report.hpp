@@ -14,6 +14,8 @@
 namespace perch::hil {
 
 nlohmann::json to_json(const MissionRunResult& run);
+/// Back from to_json (truth.json of a run); errors name the missing field.
+companion::Expected<MissionRunResult> run_from_json(const nlohmann::json& j);
 /// The world's geometry (structure and pads, site frame) for the plots.
 nlohmann::json to_json(const WorldConfig& world);
 
@@ -44,7 +46,8 @@ struct MissionCampaignSummary {
   bool pass() const;
 };
 
-MissionCampaignSummary summarize_missions(const std::string& mission, const std::vector<MissionRunResult>& runs);
+MissionCampaignSummary summarize_missions(const std::string& mission,
+                                          const std::vector<MissionRunResult>& runs);
 nlohmann::json to_json(const MissionCampaignSummary& s);
 /// The fixed-width table printed on stdout.
 std::string summary_table(const MissionCampaignSummary& s);
@@ -54,6 +57,7 @@ std::string summary_table(const MissionCampaignSummary& s);
 /// "true_pos_along_beam_m":x}; per registration, {"event":"registered",
 /// "location":k,"pos_along_beam_m":x}; k is the 1-based index of the
 /// world's pad nearest the sensor.
-void write_modal_positions(const WorldConfig& world, const MissionRunResult& run, std::ostream& out);
+void write_modal_positions(const WorldConfig& world, const MissionRunResult& run,
+                           std::ostream& out);
 
 }  // namespace perch::hil

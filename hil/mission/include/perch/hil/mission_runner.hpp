@@ -91,8 +91,8 @@ struct VehicleOutcome {
   std::string abort_reason;
   double duration_s = 0;
   double battery_start_pct = 0, battery_end_pct = 0;
-  bool at_rest = false;        // disarmed on its feet at the end
-  double max_tilt_deg = 0;     // worst attitude, a crash shows here
+  bool at_rest = false;     // disarmed on its feet at the end
+  double max_tilt_deg = 0;  // worst attitude, a crash shows here
   int restarts = 0;
   std::vector<LocationTruth> locations;
   mission::MissionSummary summary;  // the companion's own
