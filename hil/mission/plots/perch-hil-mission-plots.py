@@ -93,8 +93,9 @@ def main():
             ax.plot([p[0] for p in pts], [p[1] for p in pts], "o", ms=4)
             t = [i * 2 * math.pi / 100 for i in range(101)]
             ax.plot([5 * math.cos(a) for a in t], [5 * math.sin(a) for a in t], "r--", lw=1)
-            ax.set_xlim(-8, 8)
-            ax.set_ylim(-8, 8)
+            lim = max([8.0] + [abs(c) + 1 for p in pts for c in p])
+            ax.set_xlim(-lim, lim)
+            ax.set_ylim(-lim, lim)
             ax.set_aspect("equal")
             ax.grid(True, alpha=0.3)
             ax.set_title("%s (%d)" % (key, len(pts)), fontsize=9)

@@ -87,8 +87,8 @@ void expect_safe_and_done(const Flown& f) {
   EXPECT_LT(v.max_tilt_deg, 35.0);
 }
 
-TEST(HilMission, ShortMissionLandsOnTheBeamAndReturnsHome) {
-  const Flown f = fly("test-one.yaml", "test-world.yaml");
+TEST(HilMission, ShortMissionLandsOnTheBeam) {
+  const Flown f = fly("test-rt.yaml", "test-world.yaml");
   expect_safe_and_done(f);
   const LocationTruth& l1 = f.result.vehicles[0].locations.at(0);
   EXPECT_EQ(l1.result, "landed");
@@ -148,7 +148,9 @@ TEST(HilMission, BatteryReserveReachedMidMissionReturnsHome) {
     battery_rtl |= t.value("to", "") == "RETURN_HOME" &&
                    t.value("event", "").find("below reserve") != std::string::npos;
   EXPECT_TRUE(battery_rtl);
-  EXPECT_NE(f.result.vehicles[0].locations.at(1).result, "landed");
+  EXPECT_NE(f.result.vehicles[0].locations.at(0).result, "landed");
+  // Home is still where it armed: RTL brings it back there.
+  EXPECT_LT(last_distance_from_home_m(f.dir / "trajectory.csv", "test-battery", 2.456, 1.0), 1.0);
 }
 
 TEST(HilMission, CompanionRestartInFlightResumesTheMission) {
@@ -162,12 +164,14 @@ TEST(HilMission, CompanionRestartInFlightResumesTheMission) {
 }
 
 TEST(HilMission, CompanionRestartInFlightReturnsHomeWhenConfigured) {
+  // Killed 6 s after the start, on the way to L1; back 2 s later.
   const Flown f = fly("test-short.yaml", "test-world.yaml",
-                      MissionRunOptions::Restart{"test-short", "left L1", 1.0, 2.0});
+                      MissionRunOptions::Restart{"test-short", "", 6.0, 2.0});
   expect_safe_and_done(f);
   const VehicleOutcome& v = f.result.vehicles[0];
   EXPECT_EQ(v.restarts, 1);
-  EXPECT_NE(v.locations.at(1).result, "landed");
+  EXPECT_NE(v.locations.at(0).result, "landed");
+  EXPECT_LT(last_distance_from_home_m(f.dir / "trajectory.csv", "test-short", 2.456, 1.0), 1.0);
   bool restart_rtl = false;
   for (const auto& t : transitions(f.dir / "test-short.jsonl"))
     restart_rtl |= t.value("to", "") == "RETURN_HOME" &&

@@ -9,7 +9,7 @@ detections_to_confirm: 3
 time_limits_s: {preflight: 10, arm: 10, takeoff: 20, transit: 20, search: 8, approach: 15,
                 align_yaw: 10, land: 30, return_home: 60, link_hold: 5}
 tolerances: {waypoint_m: 0.2, altitude_m: 0.2, hover_m: 0.10, yaw_deg: 5, settle_s: 0.5}
-failsafe: {location_failed: next_location, finish: return_home, on_restart: resume,
+failsafe: {location_failed: next_location, finish: stay_landed, on_restart: resume,
            land_retries: 1, target_lost_s: 1.0, min_visible_height_m: 0.25,
            battery_reserve_pct: 30}
 locations:

@@ -1,5 +1,5 @@
 # A short one-UAV mission for the HIL tests: take off beside the beam, land
-# on L1 (2 s dwell), then L2, and return home. Short limits so that every
+# on L1 (2 s dwell), then L2, and stay there. Short limits so that every
 # failure path ends in seconds of simulated time.
 name: test-short
 home_ned_m: [2.456, 1.0, 0.0]
@@ -11,7 +11,7 @@ detections_to_confirm: 3
 time_limits_s: {preflight: 10, arm: 10, takeoff: 20, transit: 20, search: 8, approach: 15,
                 align_yaw: 10, land: 30, return_home: 60, link_hold: 5}
 tolerances: {waypoint_m: 0.2, altitude_m: 0.2, hover_m: 0.10, yaw_deg: 5, settle_s: 0.5}
-failsafe: {location_failed: next_location, finish: return_home, land_retries: 1,
+failsafe: {location_failed: next_location, finish: stay_landed, land_retries: 1,
            target_lost_s: 1.0, min_visible_height_m: 0.25, battery_reserve_pct: 30}
 locations:
   - {name: L1, pad: ../../../../hil/missions/pads/beam-l1.yaml, approx_ned_m: [2.456, 0.0, -3.00], dwell_s: 2}
