@@ -199,7 +199,7 @@ nlohmann::json to_json(const WorldConfig& w) {
 }
 
 bool MissionCampaignSummary::pass() const {
-  if (hangs > 0 || finished != runs) return false;
+  if (hangs > 0 || crashes > 0 || finished != runs) return false;
   if (landings_within_5cm != landings || landings_on_structure != landings) return false;
   if (registrations_within_2cm != registrations) return false;
   for (const LocationCampaignStats& l : locations)
@@ -226,6 +226,7 @@ MissionCampaignSummary summarize_missions(const std::string& mission,
     double longest = 0;
     for (const VehicleOutcome& v : r.vehicles) {
       longest = std::max(longest, v.duration_s);
+      s.crashes += v.max_tilt_deg > 60.0;
       for (const LocationTruth& l : v.locations) {
         const auto key = std::make_pair(v.name, l.name);
         auto it = index.find(key);
@@ -313,6 +314,7 @@ nlohmann::json to_json(const MissionCampaignSummary& s) {
           {"runs", s.runs},
           {"finished", s.finished},
           {"hangs", s.hangs},
+          {"crashes", s.crashes},
           {"landings", s.landings},
           {"landings_within_5cm", s.landings_within_5cm},
           {"landings_on_structure", s.landings_on_structure},
@@ -341,14 +343,15 @@ std::string summary_table(const MissionCampaignSummary& s) {
                   p50(l.time_on_location_s).c_str(), p50(l.battery_used_pct).c_str());
     o << line;
   }
-  std::snprintf(
-      line, sizeof line,
-      "runs %zu, finished %zu, hangs %zu; landings %zu (on the structure %zu, within 5 cm "
-      "%zu); registrations %zu (within 2 cm %zu); mission time p50 %.1f s, max %.1f s; "
-      "CPU p50 %.1f s per run: %s\n",
-      s.runs, s.finished, s.hangs, s.landings, s.landings_on_structure, s.landings_within_5cm,
-      s.registrations, s.registrations_within_2cm, s.mission_time_s.p50, s.mission_time_s.max,
-      s.cpu_s.p50, s.pass() ? "PASS" : "FAIL");
+  std::snprintf(line, sizeof line,
+                "runs %zu, finished %zu, hangs %zu, crashes %zu; landings %zu (on the structure "
+                "%zu, within 5 cm "
+                "%zu); registrations %zu (within 2 cm %zu); mission time p50 %.1f s, max %.1f s; "
+                "CPU p50 %.1f s per run: %s\n",
+                s.runs, s.finished, s.hangs, s.crashes, s.landings, s.landings_on_structure,
+                s.landings_within_5cm, s.registrations, s.registrations_within_2cm,
+                s.mission_time_s.p50, s.mission_time_s.max, s.cpu_s.p50,
+                s.pass() ? "PASS" : "FAIL");
   o << line;
   return o.str();
 }

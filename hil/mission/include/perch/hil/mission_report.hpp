@@ -37,12 +37,13 @@ struct LocationCampaignStats {
 struct MissionCampaignSummary {
   std::string mission;
   std::size_t runs = 0, hangs = 0, finished = 0;
+  std::size_t crashes = 0;  // vehicles that tilted past 60 deg (lost control)
   std::size_t landings = 0, landings_within_5cm = 0, landings_on_structure = 0;
   std::size_t registrations = 0, registrations_within_2cm = 0;
   SampleStats mission_time_s, cpu_s, wall_s;
   std::vector<LocationCampaignStats> locations;  // vehicle by vehicle, in mission order
   /// Every landing on the structure within 5 cm, every registration within
-  /// 2 cm, no hang, every location landed or registered.
+  /// 2 cm, no hang, no crash, every location landed or registered.
   bool pass() const;
 };
 
