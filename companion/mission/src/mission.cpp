@@ -457,18 +457,20 @@ void Mission::run_arming() {
     phase_ = 2;
   }
   if (phase_ == 2) {
-    if (in_->vehicle.armed) {
-      enter(State::kTakingOff, "armed");
-      return;
-    }
+    if (in_->vehicle.armed) return enter_taking_off();
     send_tracked(ArmDisarmIntent{true});
     phase_ = 3;
   }
   if (phase_ == 3) {
     const auto st = track(in_->vehicle.armed);
     if (st == CommandTracker::Status::kFailed) return abort(tracker_.failure_reason());
-    if (st == CommandTracker::Status::kAccepted) enter(State::kTakingOff, "armed");
+    if (st == CommandTracker::Status::kAccepted) enter_taking_off();
   }
+}
+
+void Mission::enter_taking_off() {
+  arming_pos_ned_m_ = in_->vehicle.pos_ned_m;
+  enter(State::kTakingOff, "armed");
 }
 
 void Mission::run_taking_off() {
@@ -482,9 +484,16 @@ void Mission::run_taking_off() {
     }
     return;
   }
+  // ArduCopter climbs p7 above its home, which it sets where it arms (on a
+  // pad, not at the mission's home): ask for the search height's distance
+  // above the arming point. The loader keeps every pad below the search
+  // height; the floor only guards a hand-made config.
+  const float arming_z_m = arming_pos_ned_m_ ? (*arming_pos_ned_m_)[2] : 0.0F;
   if (phase_ == 0) {
     hold_yaw_rad_ = v.yaw_rad;
-    send_tracked(TakeoffIntent{config_.search_height_m});
+    takeoff_above_arming_m_ =
+        std::max(config_.search_height_m + arming_z_m, config_.approach_height_m);
+    send_tracked(TakeoffIntent{takeoff_above_arming_m_});
     phase_ = 1;
   }
   if (phase_ == 1) {
@@ -499,8 +508,10 @@ void Mission::run_taking_off() {
     if (st != CommandTracker::Status::kAccepted) return;
     phase_ = 2;
   }
+  // Complete when the climb the FC was asked for is done, measured from the
+  // same arming point: the FC's hold height and this check cannot disagree.
   if (phase_ == 2 && has_position() && !v.on_ground &&
-      -position()[2] >= config_.search_height_m - config_.tolerance.altitude_m) {
+      arming_z_m - position()[2] >= takeoff_above_arming_m_ - config_.tolerance.altitude_m) {
     if (after_takeoff_ == AfterTakeoff::kReturnHome || battery_rtl_) {
       enter(State::kReturnHome, "at search height, returning home");
     } else {

@@ -99,23 +99,92 @@ void Mission::run_link_lost() {
   }
 }
 
+// ArduCopter re-homes at every arming, so its RTL would end on the last pad.
+// The mission's home is the local origin: fly there in GUIDED (climb to the
+// search height first, then level, like a transit) and LAND. RTL is only the
+// fallback when GUIDED is refused or there is no position to steer by.
 void Mission::run_return_home() {
-  const VehicleStatus& v = in_->vehicle;
   if (phase_ == 0) {
     skip_pending("returned home");
     out_->intents.emplace_back(std::in_place_type<LandingTargetStreamIntent>,
                                LandingTargetStreamIntent{false, -1});
-    send_tracked(SetModeIntent{CopterMode::kRtl});
-    phase_ = 1;
+    if (!has_position()) {
+      phase_ = 10;
+    } else if (mode_is(CopterMode::kGuided)) {
+      phase_ = 2;
+    } else {
+      send_tracked(SetModeIntent{CopterMode::kGuided});
+      phase_ = 1;
+    }
   }
+  if (elapsed_s() > config_.limits.return_home_s) {
+    return enter(State::kLanding, "return home timed out");
+  }
+  if (phase_ < 10) return return_home_guided();
+  return_home_rtl();
+}
+
+void Mission::return_home_guided() {
+  const VehicleStatus& v = in_->vehicle;
   if (phase_ == 1) {
-    const auto st = track(mode_is(CopterMode::kRtl));
-    if (st == CommandTracker::Status::kFailed)
-      return enter(State::kLanding, tracker_.failure_reason());
-    if (st == CommandTracker::Status::kAccepted) phase_ = 2;
+    const auto st = track(mode_is(CopterMode::kGuided));
+    if (st == CommandTracker::Status::kFailed) {
+      emit_status(Severity::kWarning, tracker_.failure_reason() + ": falling back to RTL");
+      tracker_.clear();
+      phase_ = 10;
+      return return_home_rtl();
+    }
+    if (st != CommandTracker::Status::kAccepted) return;
+    phase_ = 2;
   }
-  if (phase_ == 2 && v.on_ground && !v.armed) return enter(State::kDone, "home");
-  if (elapsed_s() > config_.limits.return_home_s) enter(State::kLanding, "return home timed out");
+  if ((phase_ == 2 || phase_ == 3) && !has_position()) {
+    return enter(State::kLanding, "no position estimate");
+  }
+  if (phase_ == 2) {
+    init_setpoint_if_needed();
+    const Vec3f p = *setpoint_ned_m_;
+    const float z = std::min(p[2], -config_.search_height_m);  // never descend on the way
+    path_ = PathFollower({p, {p[0], p[1], z}, {0.0F, 0.0F, z}}, config_.transit_speed_mps,
+                         2.0F * config_.tolerance.waypoint_m + 0.5F);
+    phase_ = 3;
+  }
+  if (phase_ == 3) {
+    // Over home and steady, as before a pad landing: LAND descends vertically.
+    follow_path();
+    const Vec3f& end = path_.setpoint_ned_m();
+    if (!settled(path_.at_end() && distance_m(position(), end) <= config_.tolerance.hover_m)) {
+      return;
+    }
+    setpoint_ned_m_.reset();
+    send_tracked(SetModeIntent{CopterMode::kLand});
+    phase_ = 4;
+  }
+  if (phase_ == 4) {
+    const auto st = track(mode_is(CopterMode::kLand));
+    if (st == CommandTracker::Status::kFailed) {
+      return enter(State::kLanding, tracker_.failure_reason());
+    }
+    if (st == CommandTracker::Status::kAccepted) phase_ = 5;
+  }
+  if (phase_ == 5 && v.on_ground && !v.armed) enter(State::kDone, "home");
+}
+
+void Mission::return_home_rtl() {
+  const VehicleStatus& v = in_->vehicle;
+  if (phase_ == 10) {
+    setpoint_ned_m_.reset();
+    send_tracked(SetModeIntent{CopterMode::kRtl});
+    phase_ = 11;
+  }
+  if (phase_ == 11) {
+    const auto st = track(mode_is(CopterMode::kRtl));
+    if (st == CommandTracker::Status::kFailed) {
+      return enter(State::kLanding, tracker_.failure_reason());
+    }
+    if (st == CommandTracker::Status::kAccepted) phase_ = 12;
+  }
+  if (phase_ == 12 && v.on_ground && !v.armed)
+    enter(State::kDone, "home (RTL: where it last armed)");
 }
 
 void Mission::run_landing() {

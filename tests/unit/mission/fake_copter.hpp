@@ -1,7 +1,8 @@
 // A kinematic stand-in for an ArduCopter flight controller and the vision
 // pipeline, for driving the pure mission core in unit tests. It obeys the
 // mission's intents the way ArduCopter does (GUIDED position targets, takeoff,
-// LAND descends and disarms on touchdown, RTL climbs, flies home and lands),
+// LAND descends and disarms on touchdown; home is where it armed, take-off
+// climbs above it, RTL climbs, flies there and lands),
 // answers COMMAND_ACK, and "sees" a pad when it is inside the camera cone.
 // Faults are switches: refuse or ignore commands, occlude a pad, drop the
 // heartbeat, drain the battery. Time advances only through step().
@@ -37,6 +38,7 @@ class FakeCopter {
   // Behaviour switches.
   std::map<std::uint16_t, AckResult> refuse;  // command -> result sent instead of ACCEPTED
   std::map<std::uint16_t, bool> ignore;       // command -> no ack and no effect
+  std::vector<CopterMode> refuse_modes;       // SET_MODE to these -> DENIED
   bool heartbeat = true;
   bool time_synced = true;
   bool camera = true;
@@ -44,6 +46,8 @@ class FakeCopter {
   float battery_drain_pct_per_s = 0.05F;
   float max_speed_mps = 2.0F;
   float noise_m = 0.0F;  // pad position noise (uniform +-)
+  // Vertical navigation bias: a take-off stops this far short of its p7.
+  float takeoff_shortfall_m = 0.0F;
 
   std::vector<FakePad> pads;
   Vec3f pos_ned_m{0, 0, 0};
@@ -53,6 +57,10 @@ class FakeCopter {
   CopterMode mode = CopterMode::kStabilize;
   float battery_pct = 100.0F;
   std::uint64_t now_us = 1'000'000;
+  // ArduCopter's home: set where the vehicle arms; take-off altitude and RTL
+  // are relative to it.
+  Vec3f home_ned_m{0, 0, 0};
+  std::vector<float> takeoff_altitudes_m;  // every p7 obeyed
 
   std::vector<Intent> all_intents;  // everything the mission ever asked
   std::vector<Transition> transitions;
@@ -157,16 +165,21 @@ class FakeCopter {
       if (refuse.count(cmd) != 0) return ack(cmd, refuse[cmd]);
     }
     if (const auto* m = std::get_if<SetModeIntent>(&intent)) {
+      if (std::find(refuse_modes.begin(), refuse_modes.end(), m->mode) != refuse_modes.end()) {
+        return ack(cmd, AckResult::kDenied);
+      }
       mode = m->mode;
       if (mode == CopterMode::kGuided) target_ = pos_ned_m;
       ack(cmd, AckResult::kAccepted);
     } else if (const auto* a = std::get_if<ArmDisarmIntent>(&intent)) {
       if (a->arm && !ready) return ack(cmd, AckResult::kFailed);
+      if (a->arm && !armed) home_ned_m = pos_ned_m;
       armed = a->arm;
       ack(cmd, AckResult::kAccepted);
     } else if (const auto* t = std::get_if<TakeoffIntent>(&intent)) {
       if (!armed || mode != CopterMode::kGuided || !on_ground) return ack(cmd, AckResult::kFailed);
-      target_ = {pos_ned_m[0], pos_ned_m[1], -t->altitude_m};
+      target_ = {pos_ned_m[0], pos_ned_m[1], home_ned_m[2] - t->altitude_m + takeoff_shortfall_m};
+      takeoff_altitudes_m.push_back(t->altitude_m);
       on_ground = false;
       ack(cmd, AckResult::kAccepted);
     } else if (const auto* p = std::get_if<PositionTargetIntent>(&intent)) {
@@ -219,8 +232,9 @@ class FakeCopter {
         descend(dt_s);
         break;
       case CopterMode::kRtl:
-        if (std::hypot(pos_ned_m[0], pos_ned_m[1]) > 0.05F) {
-          move_toward({0.0F, 0.0F, std::min(pos_ned_m[2], -3.0F)}, dt_s);
+        if (std::hypot(pos_ned_m[0] - home_ned_m[0], pos_ned_m[1] - home_ned_m[1]) > 0.05F) {
+          move_toward({home_ned_m[0], home_ned_m[1], std::min(pos_ned_m[2], home_ned_m[2] - 3.0F)},
+                      dt_s);
         } else {
           descend(dt_s);
         }

@@ -45,11 +45,12 @@ TEST_F(MissionSequence, VisitsEveryPadInOrderThenReturnsHome) {
     EXPECT_LT(*o.battery_landed_pct, *o.battery_start_pct);
     EXPECT_EQ(o.landing_attempts, 1);
   }
-  // Home, on the ground, disarmed, in RTL.
+  // At the mission's home (not the last pad, where the FC re-homed), on the
+  // ground, disarmed, landed by LAND after flying there in GUIDED.
   EXPECT_LT(std::hypot(fc.pos_ned_m[0], fc.pos_ned_m[1]), 0.1F);
   EXPECT_TRUE(fc.on_ground);
   EXPECT_FALSE(fc.armed);
-  EXPECT_EQ(fc.mode, CopterMode::kRtl);
+  EXPECT_EQ(fc.mode, CopterMode::kLand);
   // Yaw aligned with the pad before descending.
   EXPECT_NEAR(fc.yaw_rad, 0.3F, 0.1F);
 }

@@ -21,7 +21,9 @@
 //                  then location failed; LAND refused -> location failed
 //   Reacquire   limit                    -> location failed; GUIDED refused -> ReturnHome
 //   Landed      dwell or "measurement done" -> next location / finish; link down -> wait
-//   ReturnHome  RTL refused / limit      -> Landing (LAND); Landing refused / limit -> Aborted
+//   ReturnHome  GUIDED to the mission's home at search height, then LAND; GUIDED refused -> RTL
+//               (to the FC's home: where it last armed); LAND/RTL refused / limit -> Landing
+//   Landing     LAND refused / limit     -> Aborted
 //
 // step() is deterministic: same inputs, same outputs. No clock, no I/O.
 #pragma once
@@ -127,6 +129,7 @@ class Mission {
   void run_preflight();
   void start_airborne();
   void run_arming();
+  void enter_taking_off();
   void run_taking_off();
   void run_transit();
   void run_search();
@@ -138,6 +141,8 @@ class Mission {
   void run_landed();
   void run_link_lost();
   void run_return_home();
+  void return_home_guided();
+  void return_home_rtl();
   void run_landing();
 
   // Shared paths.
@@ -210,6 +215,10 @@ class Mission {
   std::uint64_t settle_since_us_ = 0;
   std::uint64_t armed_on_ground_since_us_ = 0;
   bool disarm_sent_ = false;
+  // Where the arm was confirmed: ArduCopter re-homes there, so the take-off
+  // altitude (MAV_CMD_NAV_TAKEOFF p7) is measured from it.
+  std::optional<Vec3f> arming_pos_ned_m_;
+  float takeoff_above_arming_m_ = 0.0F;  // p7 of the last take-off
   bool battery_rtl_ = false;
   std::string abort_reason_;
   std::vector<std::string> seen_events_;
