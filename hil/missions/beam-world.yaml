@@ -15,10 +15,8 @@ pads:
   - {name: L1, pad: pads/beam-l1.yaml, pos_ned_m: [2.45625, 0.0, -3.0], yaw_deg: 0}
   - {name: L2, pad: pads/beam-l2.yaml, pos_ned_m: [2.9125, 0.0, -3.0], yaw_deg: 0}
   - {name: L3, pad: pads/beam-l3.yaml, pos_ned_m: [3.36875, 0.0, -3.0], yaw_deg: 0}
-# The mission core checks the take-off height against its local origin while
-# the flight controller climbs relative to its home (the navigation position
-# at arming): a vertical bias larger than tolerances.altitude_m never
-# completes the take-off. Until the core measures from the arming point, the
-# world flies a navigation solution with a 5 cm vertical bias (horizontal:
-# the conditions' GPS-grade 1 m).
+# Navigation solution: 5 cm vertical bias (the mission measures take-off from
+# the arming point, so larger ones work too; kept as in the runs of
+# hil/MISSIONS.md) and the conditions' GPS-grade
+# horizontal bias of 1 m.
 navigation: {pos_v_sigma_m: 0.05}

@@ -107,11 +107,10 @@ TEST(HilMission, ShortMissionLandsOnTheBeam) {
   EXPECT_EQ(j.value("location", 0), 1);
 }
 
-// Known failure, for the mission core: after a landing the flight
-// controller re-homes at arming (as ArduCopter does), so RTL brings the
-// vehicle back to the last pad, not to the mission's home. The core should
-// set home (MAV_CMD_DO_SET_HOME) or fly home in GUIDED before landing.
-TEST(HilMission, DISABLED_ReturnHomeEndsAtTheMissionsHome) {
+// After a landing the flight controller re-homes at arming (as ArduCopter
+// does), so an RTL would bring the vehicle back to the last pad; the mission
+// returns in GUIDED to its own home and lands there instead.
+TEST(HilMission, ReturnHomeEndsAtTheMissionsHome) {
   const Flown f = fly("test-one.yaml", "test-world.yaml");
   expect_safe_and_done(f);
   EXPECT_LT(last_distance_from_home_m(f.dir / "trajectory.csv", "test-one", 2.456, 1.0), 0.5);

@@ -8,10 +8,8 @@ pads:
   - {name: L2, pad: ../../../../hil/missions/pads/beam-l2.yaml, pos_ned_m: [2.9125, 0.0, -3.0], yaw_deg: 0}
 occlusions:
   - {pad: L1, below_height_m: 0.6}
-# The mission core checks the take-off height against its local origin while
-# the flight controller climbs relative to its home (the navigation position
-# at arming): a vertical bias larger than tolerances.altitude_m never
-# completes the take-off. Until the core measures from the arming point, the
-# world flies a navigation solution with a 5 cm vertical bias (horizontal:
-# 0.3 m, so that the short test searches find their pads).
+# Navigation solution: 5 cm vertical bias (the mission measures take-off from
+# the arming point, so larger ones work too; kept as in the runs of
+# hil/MISSIONS.md) and a horizontal bias of
+# 0.3 m, so that the short test searches find their pads.
 navigation: {pos_h_sigma_m: 0.3, pos_v_sigma_m: 0.05}
