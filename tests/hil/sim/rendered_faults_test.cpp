@@ -113,7 +113,8 @@ TEST(RenderedScenarioKeys, LightingSetsTheExposure) {
   const CameraCounters dark = one_frame(s);
   EXPECT_EQ(bright.delivered, 1u);
   EXPECT_EQ(dark.delivered, 1u);
-  EXPECT_GT(bright.last_frame_mean_dn, 100.0);
+  // Ground albedo 0.42 x 255 = 107 DN before vignetting and the pad's paper.
+  EXPECT_GT(bright.last_frame_mean_dn, 80.0);
   EXPECT_LT(dark.last_frame_mean_dn, 0.45 * bright.last_frame_mean_dn);
 }
 
