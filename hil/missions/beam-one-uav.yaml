@@ -13,10 +13,13 @@ home_ned_m: [0.0, 0.0, 0.0]
 search_height_m: 5.0          # above home: 2.0 m above the beam
 approach_height_m: 1.0        # hover above the pad before aligning and landing
 speeds: {transit_mps: 1.0, search_mps: 0.4, approach_mps: 0.25}
+# GPS-grade navigation (1 m bias, 1-sigma; the HIL world's conditions): a pad
+# may lie 2 m from where the vehicle believes it is, so the square covers
+# +-1.5 m plus the camera footprint (2.3 m x 1.7 m at 2 m).
 search:
   pattern: expanding_square   # around the approximate position
-  half_width_m: 0.6
-  lane_spacing_m: 0.4         # well under the camera footprint at 2 m
+  half_width_m: 1.5
+  lane_spacing_m: 0.6         # under the camera footprint at 2 m
 detections_to_confirm: 3
 setpoint_period_s: 0.1
 time_limits_s:
@@ -24,7 +27,7 @@ time_limits_s:
   arm: 15
   takeoff: 20
   transit: 30
-  search: 45
+  search: 90
   approach: 20
   align_yaw: 15
   land: 40
