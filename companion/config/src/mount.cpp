@@ -1,6 +1,9 @@
 #include "perch/companion/mount.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
 
 #include <Eigen/LU>
 
@@ -59,6 +62,20 @@ Expected<CameraMount> load_mount(const std::string& path) {
   auto text = yaml::read_file(path);
   if (!text) return make_error(text.error());
   return parse_mount(*text, path);
+}
+
+std::string format_mount(const CameraMount& m, const std::string& comment) {
+  std::ostringstream f;
+  f << std::setprecision(std::numeric_limits<double>::max_digits10);
+  if (!comment.empty()) f << "# " << comment << "\n";
+  const Eigen::Matrix3d& r = m.rotation_body_from_camera;
+  f << "rotation_body_from_camera: [";
+  for (int i = 0; i < 9; ++i)
+    f << (i ? ", " : "") << r(i / 3, i % 3);
+  const Eigen::Vector3d& l = m.lever_arm_body_m;
+  f << "]\nlever_arm_body_m: [" << l.x() << ", " << l.y() << ", " << l.z() << "]\n"
+    << "landed_height_m: " << m.landed_height_m << "\n";
+  return f.str();
 }
 
 std::string default_mount_path() {

@@ -42,23 +42,9 @@ companion::CameraMount write_mount(const std::string& path, const sim::Airframe&
   companion::CameraMount m = companion::default_mount();
   m.lever_arm_body_m = a.camera_pos_body_m;
   m.landed_height_m = landed_height_m;
-  std::ofstream f(path);
-  const Eigen::Matrix3d& r = m.rotation_body_from_camera;
-  const Eigen::Vector3d& l = m.lever_arm_body_m;
-  f << "# written by perch-hil-mission: the simulated " << a.name << "'s camera\n"
-    << "rotation_body_from_camera: [" << r(0, 0) << ", " << r(0, 1) << ", " << r(0, 2) << ", "
-    << r(1, 0) << ", " << r(1, 1) << ", " << r(1, 2) << ", " << r(2, 0) << ", " << r(2, 1) << ", "
-    << r(2, 2) << "]\n"
-    << "lever_arm_body_m: [" << l.x() << ", " << l.y() << ", " << l.z() << "]\n"
-    << "landed_height_m: " << landed_height_m << "\n";
+  std::ofstream(path) << companion::format_mount(
+      m, "written by perch-hil-mission: the simulated " + a.name + "'s camera");
   return m;
-}
-
-void flush(Pty& pty, std::vector<uint8_t>& backlog) {
-  if (backlog.empty()) return;
-  const size_t w = pty.write(backlog.data(), backlog.size());
-  backlog.erase(backlog.begin(), backlog.begin() + static_cast<std::ptrdiff_t>(w));
-  if (backlog.size() > 65536) backlog.clear();  // nobody reads the slave
 }
 
 // While the vehicle stands still on the structure, its error from the
@@ -221,7 +207,7 @@ companion::Expected<MissionRunResult> run_mission_realtime(const WorldConfig& wo
     world.step();
     const std::vector<uint8_t> out = vehicle.take_output();
     tx.insert(tx.end(), out.begin(), out.end());
-    flush(pty.value(), tx);
+    pty.value().write_backlog(tx);
     track_rest(world, outcome);
     const Eigen::Matrix3d r = vehicle.site_from_body().linear();
     outcome.max_tilt_deg =

@@ -108,4 +108,11 @@ size_t Pty::write(const uint8_t* data, size_t n) {
   return w > 0 ? static_cast<size_t>(w) : 0;  // EAGAIN: slave queue full
 }
 
+void Pty::write_backlog(std::vector<uint8_t>& backlog) {
+  if (backlog.empty()) return;
+  const size_t w = write(backlog.data(), backlog.size());
+  backlog.erase(backlog.begin(), backlog.begin() + static_cast<std::ptrdiff_t>(w));
+  if (backlog.size() > 65536) backlog.clear();
+}
+
 }  // namespace perch::hil

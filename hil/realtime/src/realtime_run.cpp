@@ -62,23 +62,9 @@ companion::CameraMount write_mount(const std::string& path, const Eigen::Vector3
   companion::CameraMount m = companion::default_mount();
   m.lever_arm_body_m = lever_m;
   m.landed_height_m = landed_height_m;
-  std::ofstream f(path);
-  const Eigen::Matrix3d& r = m.rotation_body_from_camera;
-  f << "# written by perch-hil-land: the simulated airframe's camera\n"
-    << "rotation_body_from_camera: [" << r(0, 0) << ", " << r(0, 1) << ", " << r(0, 2) << ", "
-    << r(1, 0) << ", " << r(1, 1) << ", " << r(1, 2) << ", " << r(2, 0) << ", " << r(2, 1) << ", "
-    << r(2, 2) << "]\n"
-    << "lever_arm_body_m: [" << lever_m.x() << ", " << lever_m.y() << ", " << lever_m.z() << "]\n"
-    << "landed_height_m: " << landed_height_m << "\n";
+  std::ofstream(path) << companion::format_mount(
+      m, "written by perch-hil-land: the simulated airframe's camera");
   return m;
-}
-
-// Writes what the relay releases; keeps what the pty did not take.
-void flush(Pty& pty, std::vector<uint8_t>& backlog) {
-  if (backlog.empty()) return;
-  const size_t w = pty.write(backlog.data(), backlog.size());
-  backlog.erase(backlog.begin(), backlog.begin() + static_cast<std::ptrdiff_t>(w));
-  if (backlog.size() > 65536) backlog.clear();  // nobody reads the slave
 }
 
 }  // namespace
@@ -208,7 +194,7 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
     const std::vector<uint8_t> out = endpoint.take_output();
     to_companion.push(out.data(), out.size(), now);
     to_companion.pop_due(now, tx);
-    flush(pty.value(), tx);
+    pty.value().write_backlog(tx);
     r.landing_targets_in += targets.size();
     for (const fw::ObserveResult& o : precland.last_results())
       (o.fused() ? r.fused : r.rejected)++;

@@ -1,6 +1,8 @@
 // Calibration dialects, size policy, pad and mount validation.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include "perch/companion/calibration.hpp"
 #include "perch/companion/mount.hpp"
 #include "perch/companion/pad.hpp"
@@ -160,6 +162,23 @@ TEST(Pad, CornersFollowYawAndBitmapAxes) {
   t.yaw_rad = M_PI / 2;
   const auto c1 = tag_corners_pad_m(t, t.side_m);
   EXPECT_TRUE(c1[0].isApprox(Eigen::Vector3d(1.1, 1.9, 0)));
+}
+
+// format_mount writes what parse_mount reads back bit for bit (a tilted
+// camera with an odd lever arm, so no value is a round number).
+TEST(Mount, FormatReadsBackExactly) {
+  CameraMount m = default_mount();
+  m.rotation_body_from_camera =
+      m.rotation_body_from_camera * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).matrix();
+  m.lever_arm_body_m = {0.0612345678901, -0.01 / 3.0, 0.092};
+  m.landed_height_m = 0.1 + 1e-12;
+  const std::string text = format_mount(m, "a test mount");
+  EXPECT_EQ(text.rfind("# a test mount\n", 0), 0u) << text;
+  auto back = parse_mount(text, "formatted");
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back->rotation_body_from_camera, m.rotation_body_from_camera);
+  EXPECT_EQ(back->lever_arm_body_m, m.lever_arm_body_m);
+  EXPECT_EQ(back->landed_height_m, m.landed_height_m);
 }
 
 TEST(Mount, DefaultFileMatchesDesignConvention) {

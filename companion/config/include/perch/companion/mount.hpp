@@ -29,5 +29,8 @@ CameraMount default_mount();
 Expected<CameraMount> load_mount(const std::string& path);
 Expected<CameraMount> parse_mount(const std::string& yaml_text, const std::string& source);
 std::string default_mount_path();
+// The mount as YAML that parse_mount reads back to the last bit; `comment`,
+// when not empty, becomes a leading "# " line.
+std::string format_mount(const CameraMount& m, const std::string& comment = "");
 
 }  // namespace perch::companion

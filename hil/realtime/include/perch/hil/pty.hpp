@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "perch/companion/expected.hpp"
 
@@ -32,6 +33,9 @@ class Pty {
   /// Non-blocking write toward the companion; returns the bytes accepted
   /// (fewer when the slave's input queue is full, e.g. nobody reads it).
   size_t write(const uint8_t* data, size_t n);
+  /// Writes what the slave takes from the front of `backlog` and erases it;
+  /// a backlog past 64 KiB is dropped (nobody reads the slave).
+  void write_backlog(std::vector<uint8_t>& backlog);
 
  private:
   Pty(int master, int slave, std::string path)
