@@ -99,14 +99,13 @@ TEST(MissionCompanion, RegistersALandedVehiclesSensor) {
   EXPECT_EQ(registration_lines, 1);
 }
 
-
 TEST(SensorRegistrar, NeedsAStructurePadInTheSameFrame) {
   const Calibration calib = small_camera();
   const CameraMount mount = default_mount();
   const PadLayout l1 = beam_pad(1);
-  auto registrar = SensorRegistrar::create({{"L1", l1, placed({1.5, 0.0, 0.0}, 0.0)}},
-                                           std::nullopt, Eigen::Vector3d(0, 0, 0.1),
-                                           DetectorConfig{}, PoseConfig{});
+  auto registrar =
+      SensorRegistrar::create({{"L1", l1, placed({1.5, 0.0, 0.0}, 0.0)}}, std::nullopt,
+                              Eigen::Vector3d(0, 0, 0.1), DetectorConfig{}, PoseConfig{});
   ASSERT_TRUE(registrar.ok()) << registrar.error();
   render::Renderer renderer(calib, render::RendererOptions{1});
   // Only the top tag in view: L1 lies 3 m away.
