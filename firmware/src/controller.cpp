@@ -11,6 +11,7 @@ ControllerConfig controller_config(const ParamSet& p) {
   c.lost = lost_policy_config(p);
   c.yaw_align = p.get_bool(ParamId::kYawAlign);
   c.yaw_offset_rad = p.get(ParamId::kYawOfsDeg) * (kPi / 180.0f);
+  c.foot_z_m = p.get(ParamId::kFootZ);
   return c;
 }
 
@@ -43,6 +44,9 @@ void SetpointController::update_transitions(const NavSample& nav, const Estimate
   has_previous_time_ = true;
   previous_time_us_ = nav.time_us;
   const Vec2f vehicle_ne{nav.pos_ned_m.x, nav.pos_ned_m.y};
+  // The pad's offset from the footprint (see the header); the estimate's own
+  // offset is from the CG.
+  const Vec2f error_ne_m = footprint_error_ne_m(est.pos_rel_ne_m, nav.q_body_to_ned, cfg_.foot_z_m);
   Setpoints& sp = *out;
 
   // Tracking on a valid estimate, no transition, but a changed time step.
@@ -52,10 +56,10 @@ void SetpointController::update_transitions(const NavSample& nav, const Estimate
     sp.state = TargetState::kTracking;
     sp.retries = lost_.retries();
     sp.active = true;
-    hold_ne_m_ = vehicle_ne + est.pos_rel_ne_m;
+    hold_ne_m_ = vehicle_ne + error_ne_m;
     has_hold_ = true;
     sp.pos_ne_m = hold_ne_m_;
-    steer(est.pos_rel_ne_m, *k, est, true, &sp);
+    steer(error_ne_m, *k, est, true, &sp);
     return;
   }
 
@@ -76,7 +80,7 @@ void SetpointController::update_transitions(const NavSample& nav, const Estimate
     hold_ne_m_ = vehicle_ne;
     has_hold_ = true;
   } else if (est.valid && state != TargetState::kFailsafeLand) {
-    hold_ne_m_ = vehicle_ne + est.pos_rel_ne_m;
+    hold_ne_m_ = vehicle_ne + error_ne_m;
     has_hold_ = true;
   }
   if (state == TargetState::kSearching || !has_hold_) {
@@ -99,7 +103,7 @@ void SetpointController::update_transitions(const NavSample& nav, const Estimate
     default:
       break;
   }
-  steer(on_estimate ? est.pos_rel_ne_m : hold_ne_m_ - vehicle_ne, *k, est, on_estimate, &sp);
+  steer(on_estimate ? error_ne_m : hold_ne_m_ - vehicle_ne, *k, est, on_estimate, &sp);
 }
 
 }  // namespace perch::fw

@@ -12,4 +12,3 @@ start: {pos_ned_m: [0.0, 0.0, -5.0], yaw_deg: 0, scatter_m: 1.0}
 # The X8's descent schedule, as in paper-x8 (reasons there).
 params:
   PLND_SLOW_ALT: 1.0
-  PLND_FINAL_SPD: 0.3

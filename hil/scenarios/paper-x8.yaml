@@ -23,10 +23,9 @@ start:
   yaw_deg: 0
   scatter_m: 1.0
 # Descent schedule (firmware PLND_*): the X8's error in this wind is made
-# in the last metre, so descend at 0.6 m/s down to 1 m and reach the final
-# 0.3 m/s at the pad instead of slowing from 2 m to 0.2 m/s: 2 s less of
-# gusts near the ground, and a touchdown still soft enough not to kick the
-# frame (0.5 m/s makes the first foot's friction impulse tip it downwind).
+# in the last metre, so descend at 0.6 m/s down to 1 m before slowing to the
+# default 0.2 m/s at the pad (PLND_SLOW_ALT 2 m would spend a second longer
+# in the gusts near the ground). PLND_FOOT_Z is the airframe's: the host sets
+# it from the landing gear (0.18 m below the CG on the X8).
 params:
   PLND_SLOW_ALT: 1.0
-  PLND_FINAL_SPD: 0.3

@@ -37,10 +37,11 @@ fw::NavSample to_nav_sample(const FcInput& in) {
   return n;
 }
 
-PrecLandHost::PrecLandHost(const Eigen::Vector3d& cam) {
+PrecLandHost::PrecLandHost(const Eigen::Vector3d& cam, double foot_z_m) {
   pl_.set_param("PLND_CAM_POS_X", static_cast<float>(cam.x()));
   pl_.set_param("PLND_CAM_POS_Y", static_cast<float>(cam.y()));
   pl_.set_param("PLND_CAM_POS_Z", static_cast<float>(cam.z()));
+  pl_.set_param("PLND_FOOT_Z", static_cast<float>(foot_z_m));
 }
 
 const fw::PrecLandOutput& PrecLandHost::step(FlightController& fc,

@@ -5,6 +5,14 @@
 
 namespace perch::sim {
 
+double footprint_depth_m(const ContactSpec& spec) {
+  if (spec.feet_body_m.empty()) return 0.0;
+  double sum_m = 0.0;
+  for (const Eigen::Vector3d& f : spec.feet_body_m)
+    sum_m += f.z();
+  return sum_m / static_cast<double>(spec.feet_body_m.size());
+}
+
 double Terrain::surface_down_m(double north_m, double east_m) const {
   double d = ground_down_m;
   for (const TerrainBox& b : boxes) {

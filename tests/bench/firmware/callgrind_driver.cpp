@@ -30,9 +30,10 @@ extern "C" __attribute__((noipa)) float perch_bench_estimator_ticks(
 }
 
 int main(int argc, char** argv) {
-  if (argc != 3 || (std::strcmp(argv[1], "tick") != 0 && std::strcmp(argv[1], "worst") != 0 &&
-                    std::strcmp(argv[1], "estimator") != 0)) {
-    std::fprintf(stderr, "usage: firmware_callgrind_driver tick|worst|estimator N\n");
+  if (argc < 3 || (std::strcmp(argv[1], "tick") != 0 && std::strcmp(argv[1], "worst") != 0 &&
+                   std::strcmp(argv[1], "estimator") != 0)) {
+    std::fprintf(stderr,
+                 "usage: firmware_callgrind_driver tick|worst|estimator N [PLND_NAME=VALUE ...]\n");
     return 2;
   }
   static perch::fw::bench::EstimatorScenario es;
@@ -47,6 +48,23 @@ int main(int argc, char** argv) {
     return es.valid() ? 0 : 1;
   }
   static perch::fw::bench::Scenario s;
+  // Parameters after N (e.g. PLND_FOOT_Z=0.18), for the cost of a feature.
+  for (int i = 3; i < argc; ++i) {
+    char name[32] = {};
+    const char* eq = std::strchr(argv[i], '=');
+    const size_t len = eq == nullptr ? 0 : static_cast<size_t>(eq - argv[i]);
+    if (len == 0 || len >= sizeof name) {
+      std::fprintf(stderr, "firmware_callgrind_driver: argument %d '%s' is not NAME=VALUE\n", i,
+                   argv[i]);
+      return 2;
+    }
+    std::memcpy(name, argv[i], len);
+    const perch::fw::ParamError e = s.set_param(name, std::strtof(eq + 1, nullptr));
+    if (e != perch::fw::ParamError::kOk) {
+      std::fprintf(stderr, "firmware_callgrind_driver: %s: %s\n", argv[i], perch::fw::to_string(e));
+      return 2;
+    }
+  }
   const bool worst = std::strcmp(argv[1], "worst") == 0;
   const int n = std::atoi(argv[2]);
   int fused = 0;

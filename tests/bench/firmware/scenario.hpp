@@ -38,6 +38,7 @@ class Scenario {
     return step(&o);
   }
   const PrecisionLanding& precland() const { return pl_; }
+  ParamError set_param(const char* name, float value) { return pl_.set_param(name, value); }
 
  private:
   Observation observation(uint64_t capture_us) const {

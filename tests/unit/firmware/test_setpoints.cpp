@@ -149,5 +149,54 @@ TEST(FwSetpointController, CachedConstantsFollowParameterStepAndPadYawChanges) {
   EXPECT_EQ(c.config().pid.accel_max_mps2, 1.0f);
 }
 
+// PLND_FOOT_Z: rolled right by 10 degrees (leaning into a wind from the east)
+// the feet are h sin(10 deg) west of the CG, so the CG is steered that far
+// east of the pad; the first tick (transition path) and the tracking ticks
+// (inline path) agree, and the hold point after a loss keeps the offset.
+TEST(FwSetpointController, SteersTheLandingGearsFootprintOverThePad) {
+  const float roll_rad = 10.0f * kPi / 180.0f;
+  const float foot_z_m = 0.2f;
+  const float shift_e_m = foot_z_m * std::sin(roll_rad);  // 3.5 cm
+  for (const float z : {0.0f, foot_z_m}) {
+    ControllerConfig cfg;
+    cfg.foot_z_m = z;
+    SetpointController c(cfg);
+    Estimate est;
+    est.valid = true;
+    est.pos_rel_ne_m = {0.0f, 0.0f};  // the CG is over the pad
+    est.pos_rel_d_m = 3.0f;
+    EstimatorHealth health;
+    health.initialised = true;
+    NavSample nav;
+    nav.pos_ned_m = {2.0f, -1.0f, -3.0f};
+    nav.q_body_to_ned = {std::cos(roll_rad / 2.0f), std::sin(roll_rad / 2.0f), 0.0f, 0.0f};
+    Setpoints sp;
+    uint64_t t_us = 1000000;
+    for (int k = 0; k < 400; ++k) {
+      t_us += 2500;
+      nav.time_us = t_us;
+      health.last_fusion_us = t_us;
+      c.update(nav, est, health, &sp);
+      ASSERT_EQ(sp.state, TargetState::kTracking);
+      const float expected_e_m = z == 0.0f ? 0.0f : shift_e_m;
+      ASSERT_NEAR(sp.pos_ne_m.x, 2.0f, 1e-6f) << "tick " << k;
+      ASSERT_NEAR(sp.pos_ne_m.y, -1.0f + expected_e_m, 1e-6f) << "tick " << k;
+    }
+    if (z == 0.0f) {
+      EXPECT_NEAR(norm(sp.vel_ne_mps), 0.0f, 1e-6f);
+    } else {
+      // Steering east by Kp * shift (PLND_PID_I adds a little after 1 s).
+      EXPECT_GT(sp.vel_ne_mps.y, c.config().pid.kp * shift_e_m);
+      EXPECT_NEAR(sp.vel_ne_mps.x, 0.0f, 1e-6f);
+    }
+    // Lost: the hold point is the last footprint target.
+    est.valid = false;
+    t_us += 2500;
+    nav.time_us = t_us;
+    c.update(nav, est, health, &sp);
+    EXPECT_NEAR(sp.pos_ne_m.y, -1.0f + (z == 0.0f ? 0.0f : shift_e_m), 1e-6f);
+  }
+}
+
 }  // namespace
 }  // namespace perch::fw

@@ -6,6 +6,11 @@
 // steer on the estimated offset of the pad; every other state steers to a
 // hold point, the pad's last estimated position in local NED (for
 // FAILSAFE_LAND: where the vehicle was when it entered it).
+// The point steered is the landing gear's footprint (PLND_FOOT_Z below the
+// CG along body down): the CG's setpoint is the pad minus the footprint's
+// horizontal offset, h * (R e_z)_NE. Leaning into the wind by θ puts the feet
+// h·sin θ downwind of the CG; the frame levels on them at touchdown, so
+// steering the CG would leave it that far downwind at rest.
 // Vertical (positive down): TRACKING/CONTINUING follow the cone schedule,
 // RETRY_CLIMB climbs at PLND_CLIMB_SPD, RETRY_WAIT and FAILSAFE_HOLD hold,
 // BLIND_LAND and FAILSAFE_LAND descend at PLND_FINAL_SPD.
@@ -27,6 +32,7 @@ struct ControllerConfig {
   LostPolicyConfig lost;
   bool yaw_align = true;
   float yaw_offset_rad = 0.0f;
+  float foot_z_m = 0.0f;  // PLND_FOOT_Z: the footprint's depth below the CG, body down
 };
 ControllerConfig controller_config(const ParamSet& p);
 
@@ -108,6 +114,17 @@ class SetpointController {
   float yaw_setpoint_rad_ = 0.0f;
 };
 
+// The pad's offset from the footprint: the estimated offset from the CG
+// minus the CG-to-footprint offset, foot_z times the N and E components of
+// the body's down axis (the third column of R(q)). A host that steers the CG
+// (PLND_FOOT_Z 0) pays one predictable branch for it.
+inline Vec2f footprint_error_ne_m(const Vec2f& pos_rel_ne_m, const Quatf& q, float foot_z_m) {
+  if (foot_z_m == 0.0f) return pos_rel_ne_m;
+  const float k = 2.0f * foot_z_m;
+  return {pos_rel_ne_m.x - k * (q.x * q.z + q.w * q.y),
+          pos_rel_ne_m.y - k * (q.y * q.z - q.w * q.x)};
+}
+
 inline float SetpointController::aligned_yaw(float pad_yaw_rad) {
   if (pad_yaw_rad != yaw_pad_rad_) {
     yaw_pad_rad_ = pad_yaw_rad;
@@ -137,13 +154,14 @@ inline void SetpointController::steer(const Vec2f& error_ne_m, const PidStep& k,
 
 // Tracking on a valid estimate, no transition: steer on the estimated offset.
 inline void SetpointController::track(const NavSample& nav, const Estimate& est, Setpoints* sp) {
-  hold_ne_m_ = Vec2f{nav.pos_ned_m.x, nav.pos_ned_m.y} + est.pos_rel_ne_m;
+  const Vec2f error_ne_m = footprint_error_ne_m(est.pos_rel_ne_m, nav.q_body_to_ned, cfg_.foot_z_m);
+  hold_ne_m_ = Vec2f{nav.pos_ned_m.x, nav.pos_ned_m.y} + error_ne_m;
   has_hold_ = true;
   sp->state = TargetState::kTracking;
   sp->retries = lost_.retries();
   sp->active = true;
   sp->pos_ne_m = hold_ne_m_;
-  steer<true>(est.pos_rel_ne_m, step_, est, true, sp);
+  steer<true>(error_ne_m, step_, est, true, sp);
 }
 
 }  // namespace perch::fw

@@ -68,6 +68,12 @@ PERCH_FW_PARAM(kAccMax, "PLND_ACC_MAX", "m/s/s", kFloat, 2.0f, 0.1f, 20.0f,
     "Limit of the horizontal setpoint's rate of change; the change is the acceleration "
     "feed-forward.")
 
+PERCH_FW_PARAM(kFootZ, "PLND_FOOT_Z", "m", kFloat, 0.0f, 0.0f, 2.0f,
+    "Height of the centre of gravity above the landing gear's footprint (body FRD, down). The "
+    "footprint, not the centre of gravity, is steered over the pad: a vehicle leaning into the "
+    "wind has its feet downwind of its centre of gravity by this times the sine of the lean, and "
+    "comes to rest with its centre of gravity over them. 0 steers the centre of gravity.")
+
 // Descent schedule
 PERCH_FW_PARAM(kConeDeg, "PLND_CONE_DEG", "deg", kFloat, 20.0f, 1.0f, 80.0f,
     "Half-angle of the descent cone above the target: outside it the vehicle holds altitude.")

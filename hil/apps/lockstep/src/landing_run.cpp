@@ -68,7 +68,7 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
 
   fc::ParamStore params;
   params.add(fc.param_source());
-  fc::PrecLandHost precland(cfg.airframe.camera_pos_body_m);
+  fc::PrecLandHost precland(cfg.airframe.camera_pos_body_m, sim::footprint_depth_m(cfg.airframe.contact));
   params.add(precland.param_source());
   apply_scenario_params(s, params);  // checked when the scenario was loaded
   fc::EndpointConfig ecfg;

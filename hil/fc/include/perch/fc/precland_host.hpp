@@ -24,7 +24,9 @@ fw::NavSample to_nav_sample(const FcInput& in);
 
 class PrecLandHost {
  public:
-  explicit PrecLandHost(const Eigen::Vector3d& cam_pos_body_m);
+  /// The airframe's mounting: the camera's lever arm (PLND_CAM_POS_*) and
+  /// the depth of the landing gear's footprint below the CG (PLND_FOOT_Z).
+  explicit PrecLandHost(const Eigen::Vector3d& cam_pos_body_m, double foot_z_m = 0.0);
 
   /// Call after fc.update() each tick (the nav sample is fc.last_input()),
   /// with the targets received since the previous call. Sets or clears the

@@ -50,6 +50,10 @@ struct ContactResult {
   double normal_force_n = 0.0;
 };
 
+/// Depth of the feet's plane below the CG (body down, m; the mean of the
+/// feet's z): the footprint a precision landing steers (PLND_FOOT_Z).
+double footprint_depth_m(const ContactSpec& spec);
+
 ContactResult ground_contact(const RigidBodyState& s, const ContactSpec& spec,
                              const Terrain& terrain);
 
