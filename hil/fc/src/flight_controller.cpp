@@ -369,17 +369,19 @@ void FlightController::run_flight(double dt) {
     // integrators would wind up and the mixer would raise the collective to
     // make room for them (rotors lifting one side, the frame pivoting
     // downwind). As ArduCopter does after land_complete_maybe, clear the
-    // integrators and let the throttle have priority: attitude authority
-    // shrinks with the collective as it spools down. Yaw too: at idle a yaw
-    // demand (the first foot's friction twists the frame) would make the
-    // mixer raise the collective, unload the feet and, in gusts to 9 m/s,
-    // tip the frame over (gusty).
+    // integrators and give the throttle priority (its throttle_mix_min):
+    // roll and pitch authority shrinks with the collective as it spools
+    // down, and the mixer fits what is left under the collective instead of
+    // raising it. Yaw keeps its demand inside that room: the first foot's
+    // friction twists the frame while the rotors unload (paper-x8 yaw p95
+    // 3.1° with yaw scaled like roll and pitch, 2.9° without); raising the
+    // collective for it instead would unload the feet and, in gusts to
+    // 9 m/s, tip the frame over (gusty).
     const double authority = constrain(thrust / std::max(pos_.thr_hover(), 0.05), 0.0, 1.0);
     d.roll *= authority;
     d.pitch *= authority;
-    d.yaw *= authority;
   }
-  out_ = mixer_.mix(d.roll, d.pitch, d.yaw, boosted);
+  out_ = mixer_.mix(d.roll, d.pitch, d.yaw, boosted, soft);
 
   status_.throttle = thrust;
   status_.touchdown_suspected = soft;

@@ -55,7 +55,8 @@ double Mixer::thrust_to_actuator(double thrust) const {
   return out_.spin_min + (out_.spin_max - out_.spin_min) * lin;
 }
 
-std::vector<double> Mixer::mix(double roll, double pitch, double yaw, double throttle) {
+std::vector<double> Mixer::mix(double roll, double pitch, double yaw, double throttle,
+                               bool throttle_priority) {
   limits_ = MixerLimits{};
   roll = constrain(roll, -1, 1);
   pitch = constrain(pitch, -1, 1);
@@ -102,6 +103,16 @@ std::vector<double> Mixer::mix(double roll, double pitch, double yaw, double thr
     t[i] = rp_scale * rp[i] + y_scale * yw[i];
     hi = std::max(hi, t[i]);
     lo = std::min(lo, t[i]);
+  }
+  // Throttle priority (on the ground): the attitude terms shrink to what
+  // fits under the commanded collective instead of raising it.
+  if (throttle_priority && throttle + lo < 0.0 && lo < 0.0) {
+    const double k = throttle / -lo;
+    for (size_t i = 0; i < n; ++i)
+      t[i] *= k;
+    hi *= k;
+    lo = -throttle;
+    limits_.yaw = true;
   }
   // Move the collective as little as needed to fit every motor in [0, 1].
   double collective = throttle;

@@ -89,6 +89,29 @@ TEST(Mixer, SaturationKeepsAttitudeAndReportsLimits) {
   EXPECT_TRUE(m.limits().yaw);
 }
 
+// Throttle priority (touchdown): a yaw demand that does not fit under the
+// collective is shrunk, not given room by raising the collective (which
+// would unload the feet); a demand that fits is mixed as without it.
+TEST(Mixer, ThrottlePriorityShrinksAttitudeInsteadOfRaisingTheCollective) {
+  Mixer m(FrameClass::quad_x, OutputParams{});
+  const std::vector<double> raised = m.mix(0.0, 0.0, 0.6, 0.1);
+  EXPECT_TRUE(m.limits().throttle_lower);  // the collective was raised
+  const std::vector<double> kept = m.mix(0.0, 0.0, 0.6, 0.1, true);
+  EXPECT_FALSE(m.limits().throttle_lower);
+  EXPECT_TRUE(m.limits().yaw);
+  double kept_max = 0, raised_max = 0, kept_min = 1;
+  for (size_t i = 0; i < kept.size(); ++i) {
+    kept_max = std::max(kept_max, kept[i]);
+    kept_min = std::min(kept_min, kept[i]);
+    raised_max = std::max(raised_max, raised[i]);
+  }
+  EXPECT_LT(kept_max, raised_max);
+  EXPECT_GE(kept_min, m.thrust_to_actuator(0.0) - 1e-12);
+  EXPECT_GT(kept_max, m.thrust_to_actuator(0.1));  // yaw kept, only smaller
+  const std::vector<double> small = m.mix(0.0, 0.0, 0.05, 0.3);
+  EXPECT_EQ(m.mix(0.0, 0.0, 0.05, 0.3, true), small);
+}
+
 TEST(Modes, CustomModeNumbersAndBaseModeFlags) {
   EXPECT_EQ(static_cast<uint32_t>(Mode::stabilize), 0u);
   EXPECT_EQ(static_cast<uint32_t>(Mode::guided), 4u);

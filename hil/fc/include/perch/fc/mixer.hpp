@@ -46,7 +46,8 @@ class Mixer {
 
   size_t motor_count() const { return factors_.size(); }
   /// ESC commands in [0, 1] for the demands; sets limits().
-  std::vector<double> mix(double roll, double pitch, double yaw, double throttle);
+  std::vector<double> mix(double roll, double pitch, double yaw, double throttle,
+                          bool throttle_priority = false);
   /// Every motor at MOT_SPIN_ARM (armed on the ground) or stopped.
   std::vector<double> idle(bool armed) const;
   const MixerLimits& limits() const { return limits_; }
