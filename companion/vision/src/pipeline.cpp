@@ -108,22 +108,19 @@ FrameResult Pipeline::process(const cv::Mat& gray, int64_t capture_time_us,
   const int64_t t0 = now();
   // A tracked region first; when it holds no pad tag, search the whole
   // frame in this same frame rather than drop it: decimated first (cheap,
-  // finds near pads), then at full resolution (finds far ones).
+  // finds near pads), then at full resolution within the tracker's search
+  // budget (region_tracker.hpp).
   result.plan = tracker_.plan(size);
   for (;;) {
     ++result.detection_passes;
     if (!result.plan.tracking) ++counters_.searches;
+    if (result.plan.kind == PassKind::kSearchFull) ++counters_.full_searches;
+    if (result.plan.kind == PassKind::kSearchTile) ++counters_.tile_searches;
     result.detections = detector_.detect(gray, result.plan.roi, result.plan.decimate);
     if (!result.detections.empty()) break;
-    if (result.plan.tracking) {
-      tracker_.missed();
-      previous_.reset();
-      result.plan = tracker_.plan(size);
-    } else if (result.plan.decimate > 1.0 && config_.tracker.enabled) {
-      result.plan.decimate = 1.0;
-    } else {
-      break;
-    }
+    const auto next = tracker_.fallback(result.plan, size);
+    if (!next) break;
+    result.plan = *next;
   }
   const int64_t t1 = now();
 

@@ -5,10 +5,62 @@
 
 namespace perch::companion {
 
+const char* to_string(PassKind kind) {
+  switch (kind) {
+    case PassKind::kRegion:
+      return "region";
+    case PassKind::kSearchDecimated:
+      return "search_decimated";
+    case PassKind::kSearchFull:
+      return "search_full";
+    case PassKind::kSearchTile:
+      return "search_tile";
+  }
+  return "?";
+}
+
 DetectionPlan RegionTracker::plan(const cv::Size& frame) const {
   const cv::Rect whole(0, 0, frame.width, frame.height);
-  if (config_.enabled && tracking_) return {roi_ & whole, decimate_, true};
-  return {whole, config_.search_decimate, false};
+  if (config_.enabled && tracking_) return {roi_ & whole, decimate_, true, PassKind::kRegion};
+  return {whole, config_.search_decimate, false, PassKind::kSearchDecimated};
+}
+
+std::optional<DetectionPlan> RegionTracker::fallback(const DetectionPlan& failed,
+                                                     const cv::Size& frame) const {
+  if (!config_.enabled) return std::nullopt;
+  const cv::Rect whole(0, 0, frame.width, frame.height);
+  switch (failed.kind) {
+    case PassKind::kRegion:
+      return DetectionPlan{whole, config_.search_decimate, false, PassKind::kSearchDecimated};
+    case PassKind::kSearchDecimated: {
+      // A decimated whole frame equal to full resolution leaves nothing to add.
+      if (!(config_.search_decimate > 1.0)) return std::nullopt;
+      if (lost_frames_ < config_.full_frames_when_lost) {
+        return DetectionPlan{whole, 1.0, false, PassKind::kSearchFull};
+      }
+      const int n = std::max(1, config_.tiles_per_side);
+      const int k = lost_frames_ - config_.full_frames_when_lost;
+      if (config_.tile_every <= 0 || k % config_.tile_every != 0) return std::nullopt;
+      const int i = (k / config_.tile_every) % (n * n);
+      return DetectionPlan{tile(i, frame), 1.0, false, PassKind::kSearchTile, i};
+    }
+    case PassKind::kSearchFull:
+    case PassKind::kSearchTile:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+cv::Rect RegionTracker::tile(int i, const cv::Size& frame) const {
+  const int n = std::max(1, config_.tiles_per_side);
+  const int half = std::max(0, config_.tile_overlap_px) / 2;
+  const int col = i % n;
+  const int row = (i / n) % n;
+  const int x0 = col * frame.width / n - half;
+  const int x1 = (col + 1) * frame.width / n + half;
+  const int y0 = row * frame.height / n - half;
+  const int y1 = (row + 1) * frame.height / n + half;
+  return cv::Rect(cv::Point(x0, y0), cv::Point(x1, y1)) & cv::Rect(0, 0, frame.width, frame.height);
 }
 
 void RegionTracker::found(const std::vector<cv::Point2d>& pad_outline_px, double largest_tag_px,
@@ -34,15 +86,18 @@ void RegionTracker::found(const std::vector<cv::Point2d>& pad_outline_px, double
                          config_.max_decimate);
   tracking_ = roi_.area() > 0;
   misses_ = 0;
+  lost_frames_ = 0;
 }
 
 void RegionTracker::missed() {
   if (tracking_ && ++misses_ >= config_.lost_after_misses) tracking_ = false;
+  ++lost_frames_;
 }
 
 void RegionTracker::reset() {
   tracking_ = false;
   misses_ = 0;
+  lost_frames_ = 0;
 }
 
 }  // namespace perch::companion

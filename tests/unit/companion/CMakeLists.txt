@@ -13,3 +13,5 @@ perch_add_gtest(companion_run_test SOURCES run_test.cpp
 add_dependencies(companion_run_test perch-companion)
 perch_add_gtest(companion_corner_test SOURCES corner_test.cpp
                 LIBS perch::companion_vision perch::render)
+perch_add_gtest(companion_tracker_test SOURCES tracker_test.cpp
+                LIBS perch::companion_vision perch::render)

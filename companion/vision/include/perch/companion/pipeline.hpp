@@ -69,7 +69,9 @@ struct PipelineCounters {
   long rms_too_high = 0;
   long ambiguous = 0;
   long bad_frames = 0;
-  long searches = 0;
+  long searches = 0;       // whole-frame or tile passes
+  long full_searches = 0;  // of which whole frame at full resolution
+  long tile_searches = 0;  // of which one full-resolution tile
 };
 
 class Pipeline {

@@ -4,13 +4,29 @@
 // decimated. The tracker keeps the pad's predicted image region (the pad's
 // board projected with the last pose, grown by a motion margin) and detects
 // only there, decimated so that the largest predicted tag still spans
-// `min_tag_px_decimated` pixels of the decimated image. When the pad is
-// lost, the pipeline searches the whole frame decimated by
-// `search_decimate` (cheap, finds near pads) and, when that finds nothing,
-// at full resolution (finds far pads). With tracking disabled every frame is
-// one whole-frame pass at `search_decimate`: the fixed-decimation baseline.
+// `min_tag_px_decimated` pixels of the decimated image. When the region
+// holds no pad tag, the same frame is searched whole, decimated by
+// `search_decimate` (cheap, finds near pads), and then at full resolution
+// (finds far pads).
+//
+// Search budget. A whole frame at full resolution costs about six decimated
+// searches (640x480: ~33 ms against ~5 ms), and a pad that stays out of
+// view (on the ground before take-off, after touchdown, during a search
+// flight) would pay it on every frame. So the full-resolution pass covers
+// the whole frame only on the first `full_frames_when_lost` frames of a
+// loss (the pad was just seen: find it now if it is there); after those it
+// covers one tile of a tiles_per_side x tiles_per_side grid, on every
+// `tile_every`-th lost frame, cycling through the tiles. The tiles overlap
+// by `tile_overlap_px`, more than the side of any tag the decimated pass
+// misses, so every such tag lies wholly inside some tile: a far pad in view
+// is found within tile_every x tiles_per_side^2 frames (8 at the defaults,
+// 0.27 s at 30 Hz, while its image moves a few pixels), at an average cost
+// per lost frame of one decimated search plus 1/8 of a full-resolution one.
+// With tracking disabled every frame is one whole-frame pass at
+// `search_decimate`: the fixed-decimation baseline.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -25,28 +41,47 @@ struct TrackerConfig {
   double max_decimate = 4.0;
   double search_decimate = 2.0;
   int lost_after_misses = 1;  // misses in the region before searching
+  // Full-resolution search budget once the pad is lost (see above).
+  int full_frames_when_lost = 1;  // lost frames searched whole at full resolution
+  int tiles_per_side = 2;         // then one tile of this grid per pass
+  int tile_every = 2;             // a tile pass on every tile_every-th lost frame; 0: none
+  int tile_overlap_px = 64;
 };
+
+enum class PassKind { kRegion, kSearchDecimated, kSearchFull, kSearchTile };
+const char* to_string(PassKind kind);
 
 struct DetectionPlan {
   cv::Rect roi;
   double decimate = 1.0;
-  bool tracking = false;  // false: whole-frame search
+  bool tracking = false;  // false: a search (whole frame or one tile of it)
+  PassKind kind = PassKind::kSearchDecimated;
+  int tile = -1;  // kSearchTile: index in the grid, row major
 };
 
 class RegionTracker {
  public:
   explicit RegionTracker(TrackerConfig config = {}) : config_(config) {}
 
+  // The first pass of the next frame.
   DetectionPlan plan(const cv::Size& frame) const;
+  // The pass that follows `failed` in the same frame when it found no pad
+  // tag; nullopt: none, the frame has no pad.
+  std::optional<DetectionPlan> fallback(const DetectionPlan& failed, const cv::Size& frame) const;
 
   // After a successful pose: the pad's projected outline (pixels) and the
   // side in pixels of the largest tag predicted wholly inside the frame.
   void found(const std::vector<cv::Point2d>& pad_outline_px, double largest_tag_px,
              const cv::Size& frame);
+  // Once per frame without a pose.
   void missed();
   void reset();
 
   bool tracking() const { return tracking_; }
+  // Consecutive frames without a pose.
+  int lost_frames() const { return lost_frames_; }
+  // Tile i of the full-resolution search grid, clipped to the frame.
+  cv::Rect tile(int i, const cv::Size& frame) const;
 
  private:
   TrackerConfig config_;
@@ -54,6 +89,7 @@ class RegionTracker {
   cv::Rect roi_;
   double decimate_ = 1.0;
   int misses_ = 0;
+  int lost_frames_ = 0;
 };
 
 }  // namespace perch::companion
