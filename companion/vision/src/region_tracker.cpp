@@ -21,7 +21,16 @@ const char* to_string(PassKind kind) {
 
 DetectionPlan RegionTracker::plan(const cv::Size& frame) const {
   const cv::Rect whole(0, 0, frame.width, frame.height);
-  if (config_.enabled && tracking_) return {roi_ & whole, decimate_, true, PassKind::kRegion};
+  if (!config_.enabled) return {whole, config_.search_decimate, false, PassKind::kSearchDecimated};
+  if (tracking_) return {roi_ & whole, decimate_, true, PassKind::kRegion};
+  // Long lost: every tile_every-th frame is one full-resolution tile.
+  const int k = lost_frames_ - config_.full_frames_when_lost;
+  if (k >= 0 && config_.tile_every > 0 && config_.search_decimate > 1.0 &&
+      k % config_.tile_every == config_.tile_every - 1) {
+    const int n = std::max(1, config_.tiles_per_side);
+    const int i = (k / config_.tile_every) % (n * n);
+    return {tile(i, frame), 1.0, false, PassKind::kSearchTile, i};
+  }
   return {whole, config_.search_decimate, false, PassKind::kSearchDecimated};
 }
 
@@ -32,18 +41,13 @@ std::optional<DetectionPlan> RegionTracker::fallback(const DetectionPlan& failed
   switch (failed.kind) {
     case PassKind::kRegion:
       return DetectionPlan{whole, config_.search_decimate, false, PassKind::kSearchDecimated};
-    case PassKind::kSearchDecimated: {
-      // A decimated whole frame equal to full resolution leaves nothing to add.
-      if (!(config_.search_decimate > 1.0)) return std::nullopt;
-      if (lost_frames_ < config_.full_frames_when_lost) {
+    case PassKind::kSearchDecimated:
+      // Just lost: the whole frame at full resolution too (unless the
+      // decimated pass was already at full resolution).
+      if (config_.search_decimate > 1.0 && lost_frames_ < config_.full_frames_when_lost) {
         return DetectionPlan{whole, 1.0, false, PassKind::kSearchFull};
       }
-      const int n = std::max(1, config_.tiles_per_side);
-      const int k = lost_frames_ - config_.full_frames_when_lost;
-      if (config_.tile_every <= 0 || k % config_.tile_every != 0) return std::nullopt;
-      const int i = (k / config_.tile_every) % (n * n);
-      return DetectionPlan{tile(i, frame), 1.0, false, PassKind::kSearchTile, i};
-    }
+      return std::nullopt;
     case PassKind::kSearchFull:
     case PassKind::kSearchTile:
       return std::nullopt;

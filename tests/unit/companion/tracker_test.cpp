@@ -15,7 +15,7 @@ namespace {
 
 const cv::Size kFrame(640, 480);
 
-TEST(RegionTracker, LostSearchGoesWholeFrameFullResolutionThenOneTileEveryOtherFrame) {
+TEST(RegionTracker, LostSearchGoesFullResolutionOnceThenOnePassPerFrame) {
   RegionTracker tracker;  // defaults: 1 full frame, 2x2 tiles, every 2nd lost frame
   DetectionPlan p = tracker.plan(kFrame);
   EXPECT_EQ(p.kind, PassKind::kSearchDecimated);
@@ -24,26 +24,30 @@ TEST(RegionTracker, LostSearchGoesWholeFrameFullResolutionThenOneTileEveryOtherF
   ASSERT_TRUE(next.has_value());
   EXPECT_EQ(next->kind, PassKind::kSearchFull);
   EXPECT_EQ(next->decimate, 1.0);
+  EXPECT_EQ(next->roi, cv::Rect(0, 0, 640, 480));
   EXPECT_FALSE(tracker.fallback(*next, kFrame).has_value());
   tracker.missed();
 
-  // Lost frames 1..8: tiles 0, -, 1, -, 2, -, 3, -; then tile 0 again.
+  // Lost frames 1..9: decimated, tile 0, decimated, tile 1, ... tile 3,
+  // decimated; one pass each.
   std::vector<int> tiles;
   for (int f = 1; f <= 9; ++f) {
     p = tracker.plan(kFrame);
-    ASSERT_EQ(p.kind, PassKind::kSearchDecimated);
-    next = tracker.fallback(p, kFrame);
-    tiles.push_back(next ? next->tile : -1);
-    if (next) {
-      EXPECT_EQ(next->kind, PassKind::kSearchTile);
-      EXPECT_EQ(next->decimate, 1.0);
-      EXPECT_EQ(next->roi, tracker.tile(next->tile, kFrame));
-      EXPECT_FALSE(tracker.fallback(*next, kFrame).has_value());
+    EXPECT_FALSE(tracker.fallback(p, kFrame).has_value()) << "frame " << f;
+    if (p.kind == PassKind::kSearchTile) {
+      EXPECT_EQ(p.decimate, 1.0);
+      EXPECT_EQ(p.roi, tracker.tile(p.tile, kFrame));
+      EXPECT_LT(p.roi.area(), 640 * 480 / 2);
+    } else {
+      EXPECT_EQ(p.kind, PassKind::kSearchDecimated);
+      EXPECT_EQ(p.decimate, 2.0);
     }
+    tiles.push_back(p.kind == PassKind::kSearchTile ? p.tile : -1);
     tracker.missed();
   }
-  EXPECT_EQ(tiles, (std::vector<int>{0, -1, 1, -1, 2, -1, 3, -1, 0}));
+  EXPECT_EQ(tiles, (std::vector<int>{-1, 0, -1, 1, -1, 2, -1, 3, -1}));
   EXPECT_EQ(tracker.lost_frames(), 10);
+  EXPECT_EQ(tracker.plan(kFrame).tile, 0);  // and round again
 }
 
 TEST(RegionTracker, EverySmallTagLiesWhollyInsideSomeTile) {
@@ -142,7 +146,7 @@ TEST(PipelineSearch, FarPadFoundWithinEightFramesAfterALongLoss) {
   int found_at = -1;
   for (int i = 0; i < 8 && found_at < 0; ++i) {
     const FrameResult r = pipeline.process(far, 100 + i, std::nullopt);
-    EXPECT_LE(r.detection_passes, 2);
+    EXPECT_EQ(r.detection_passes, 1);
     if (!r.detections.empty()) {
       found_at = i;
       EXPECT_EQ(r.plan.kind, PassKind::kSearchTile);

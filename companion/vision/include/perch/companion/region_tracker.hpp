@@ -12,16 +12,18 @@
 // Search budget. A whole frame at full resolution costs about six decimated
 // searches (640x480: ~33 ms against ~5 ms), and a pad that stays out of
 // view (on the ground before take-off, after touchdown, during a search
-// flight) would pay it on every frame. So the full-resolution pass covers
-// the whole frame only on the first `full_frames_when_lost` frames of a
-// loss (the pad was just seen: find it now if it is there); after those it
-// covers one tile of a tiles_per_side x tiles_per_side grid, on every
-// `tile_every`-th lost frame, cycling through the tiles. The tiles overlap
-// by `tile_overlap_px`, more than the side of any tag the decimated pass
-// misses, so every such tag lies wholly inside some tile: a far pad in view
-// is found within tile_every x tiles_per_side^2 frames (8 at the defaults,
-// 0.27 s at 30 Hz, while its image moves a few pixels), at an average cost
-// per lost frame of one decimated search plus 1/8 of a full-resolution one.
+// flight) would pay both on every frame. So only the first
+// `full_frames_when_lost` frames of a loss (the pad was just seen: find it
+// now if it is there) get the decimated and the full-resolution whole
+// frame. After those every lost frame runs one pass: every
+// `tile_every`-th frame one tile of a tiles_per_side x tiles_per_side grid
+// at full resolution, cycling through the tiles, the others the decimated
+// whole frame. The tiles overlap by `tile_overlap_px`, more than the
+// extent of any tag the decimated pass misses, so every such tag lies
+// wholly inside some tile. At the defaults a near pad is found within 2
+// frames, a far one within 8 (0.27 s at 30 Hz, while its image moves a few
+// pixels), at an average cost per lost frame of half a decimated search
+// plus 1/8 of a full-resolution one.
 // With tracking disabled every frame is one whole-frame pass at
 // `search_decimate`: the fixed-decimation baseline.
 #pragma once
@@ -44,7 +46,7 @@ struct TrackerConfig {
   // Full-resolution search budget once the pad is lost (see above).
   int full_frames_when_lost = 1;  // lost frames searched whole at full resolution
   int tiles_per_side = 2;         // then one tile of this grid per pass
-  int tile_every = 2;             // a tile pass on every tile_every-th lost frame; 0: none
+  int tile_every = 2;             // a tile on every tile_every-th lost frame; 0: none
   int tile_overlap_px = 64;
 };
 
@@ -63,7 +65,7 @@ class RegionTracker {
  public:
   explicit RegionTracker(TrackerConfig config = {}) : config_(config) {}
 
-  // The first pass of the next frame.
+  // The first pass of the next frame (a function of the state only).
   DetectionPlan plan(const cv::Size& frame) const;
   // The pass that follows `failed` in the same frame when it found no pad
   // tag; nullopt: none, the frame has no pad.
