@@ -95,6 +95,91 @@ double rms_normalised(const std::vector<cv::Point3d>& obj, const std::vector<cv:
   return std::sqrt(sum / static_cast<double>(obj.size()));
 }
 
+// Levenberg-Marquardt on the normalised reprojection error
+//   E = sum_i |pi(R P_i + t) - m_i|^2
+// with the rotation updated on the left, R <- exp([d]x) R, t <- t + dt,
+// and the analytic Jacobian: for X = R P + t,
+//   dpi/dX = [1/Z 0 -X/Z^2; 0 1/Z -Y/Z^2],  dX/dd = -[R P]x,  dX/dt = I.
+// The same minimum as cv::solvePnPRefineLM (OpenCV's version spends most
+// of its time in projectPoints' general Jacobians); a step is taken only
+// when it lowers E.
+void refine_lm(const std::vector<cv::Point3d>& obj, const std::vector<cv::Point2d>& img,
+               cv::Vec3d& rvec, cv::Vec3d& tvec) {
+  cv::Matx33d r0;
+  cv::Rodrigues(rvec, r0);
+  Eigen::Matrix3d rot;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      rot(i, j) = r0(i, j);
+  }
+  Eigen::Vector3d t(tvec[0], tvec[1], tvec[2]);
+  auto cost = [&](const Eigen::Matrix3d& r, const Eigen::Vector3d& tr) {
+    double e = 0.0;
+    for (std::size_t i = 0; i < obj.size(); ++i) {
+      const Eigen::Vector3d x = r * Eigen::Vector3d(obj[i].x, obj[i].y, obj[i].z) + tr;
+      if (!(std::abs(x.z()) > 1e-12)) return 1e300;
+      const double du = x.x() / x.z() - img[i].x;
+      const double dv = x.y() / x.z() - img[i].y;
+      e += du * du + dv * dv;
+    }
+    return e;
+  };
+  double e = cost(rot, t);
+  double lambda = 1e-3;
+  for (int iter = 0; iter < 50 && e < 1e299; ++iter) {
+    Eigen::Matrix<double, 6, 6> jtj = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> jtr = Eigen::Matrix<double, 6, 1>::Zero();
+    for (std::size_t i = 0; i < obj.size(); ++i) {
+      const Eigen::Vector3d rp = rot * Eigen::Vector3d(obj[i].x, obj[i].y, obj[i].z);
+      const Eigen::Vector3d x = rp + t;
+      const double iz = 1.0 / x.z();
+      Eigen::Matrix<double, 2, 3> dpi;
+      dpi << iz, 0.0, -x.x() * iz * iz, 0.0, iz, -x.y() * iz * iz;
+      Eigen::Matrix3d skew;
+      skew << 0.0, -rp.z(), rp.y(), rp.z(), 0.0, -rp.x(), -rp.y(), rp.x(), 0.0;
+      Eigen::Matrix<double, 2, 6> j;
+      j.leftCols<3>() = -dpi * skew;
+      j.rightCols<3>() = dpi;
+      const Eigen::Vector2d res(x.x() * iz - img[i].x, x.y() * iz - img[i].y);
+      jtj.noalias() += j.transpose() * j;
+      jtr.noalias() += j.transpose() * res;
+    }
+    bool stepped = false;
+    while (lambda < 1e12) {
+      Eigen::Matrix<double, 6, 6> a = jtj;
+      a.diagonal() *= 1.0 + lambda;
+      const Eigen::Matrix<double, 6, 1> dx = a.ldlt().solve(-jtr);
+      if (!dx.allFinite()) break;
+      const Eigen::Vector3d w = dx.head<3>();
+      const double angle = w.norm();
+      const Eigen::Matrix3d step = angle > 0.0
+                                       ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
+                                       : Eigen::Matrix3d::Identity();
+      const Eigen::Matrix3d rot_new = step * rot;
+      const Eigen::Vector3d t_new = t + dx.tail<3>();
+      const double e_new = cost(rot_new, t_new);
+      if (e_new < e) {
+        const double gain = e - e_new;
+        rot = rot_new;
+        t = t_new;
+        e = e_new;
+        lambda = std::max(1e-9, lambda * 0.1);
+        stepped = !(gain <= 1e-14 * e + 1e-30) && dx.norm() > 1e-13;
+        break;
+      }
+      lambda *= 10.0;
+    }
+    if (!stepped) break;
+  }
+  cv::Matx33d r1;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      r1(i, j) = rot(i, j);
+  }
+  cv::Rodrigues(r1, rvec);
+  tvec = cv::Vec3d(t.x(), t.y(), t.z());
+}
+
 // Gauss-Newton on (rvec, tvec) with a soft prior on the pad normal.
 void refine_with_normal_prior(const std::vector<cv::Point3d>& obj,
                               const std::vector<cv::Point2d>& img, double f_px,
@@ -284,13 +369,9 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
     return est;
   }
 
-  const cv::TermCriteria lm(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 1e-12);
   double best_rms = 1e300;
   for (auto& c : candidates) {
-    cv::Mat rvec(c.rvec), tvec(c.tvec);
-    cv::solvePnPRefineLM(obj, img, cv::Matx33d::eye(), cv::noArray(), rvec, tvec, lm);
-    c.rvec = cv::Vec3d(rvec);
-    c.tvec = cv::Vec3d(tvec);
+    refine_lm(obj, img, c.rvec, c.tvec);
     c.rms_norm = c.tvec[2] > 0.0 ? rms_normalised(obj, img, c.rvec, c.tvec) : 1e300;
     best_rms = std::min(best_rms, c.rms_norm);
   }

@@ -5,8 +5,8 @@
 //   p = distort(pi(R P + t)),  pi(X) = (X/Z, Y/Z)
 // with R = rotation_camera_from_pad and t = landing_point_camera_m (the pad
 // origin M in the camera frame). Image points are undistorted once; the
-// solve minimises the normalised reprojection error (Levenberg-Marquardt,
-// cv::solvePnPRefineLM) from several seeds:
+// solve minimises the normalised reprojection error (Levenberg-Marquardt
+// with the analytic Jacobian, pose_solver.cpp) from several seeds:
 //   * both IPPE solutions for all points (planar homography decomposition),
 //   * both IPPE_SQUARE solutions of every detected tag,
 //   * the previous frame's pose, when given.
