@@ -92,6 +92,13 @@ inline uint64_t splitmix64(uint64_t& state) {
   return z ^ (z >> 31);
 }
 
+// std::floor without the libm call the baseline x86-64 target makes of it
+// (no SSE4.1 round instruction): exact for |x| < 2^31.
+inline float floor_of(float x) {
+  const float t = static_cast<float>(static_cast<int>(x));
+  return t > x ? t - 1.0f : t;
+}
+
 class ValueNoise {
  public:
   explicit ValueNoise(uint64_t seed) : table_(kNoiseSize * kNoiseSize) {
@@ -101,8 +108,8 @@ class ValueNoise {
   }
   // Bilinear interpolation of the lattice at (x, y) in cells, in [0, 1).
   float at(float x, float y) const {
-    const float fx = std::floor(x);
-    const float fy = std::floor(y);
+    const float fx = floor_of(x);
+    const float fy = floor_of(y);
     const int ix = static_cast<int>(fx) & (kNoiseSize - 1);
     const int iy = static_cast<int>(fy) & (kNoiseSize - 1);
     const int jx = (ix + 1) & (kNoiseSize - 1);
@@ -452,19 +459,28 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     cv::filter2D(radiance, radiance, -1, kernel);
   }
   // Sensor noise from the renderer's table of N(0, 1) draws, read from an
-  // offset given by the seed (a frame's pixels get distinct draws; frames
-  // with different seeds, different windows), then rounding and saturation.
-  cv::Mat frame(h, w, CV_8UC1);
+  // offset given by the seed (a frame's pixels get distinct draws, in row
+  // order, wrapping at the table's end; frames with different seeds,
+  // different windows), then rounding and saturation (OpenCV's vectorised
+  // scaleAdd and convertTo).
   uint64_t state = noise_seed;
   const std::size_t mask = gaussian_.size() - 1;
-  std::size_t k = static_cast<std::size_t>(splitmix64(state)) & mask;
-  const float sigma = static_cast<float>(imaging.noise_sigma_dn);
-  for (int y = 0; y < h; ++y) {
-    const float* in = radiance.ptr<float>(y);
-    uint8_t* out = frame.ptr<uint8_t>(y);
-    for (int x = 0; x < w; ++x, k = (k + 1) & mask)
-      out[x] = cv::saturate_cast<uint8_t>(in[x] + sigma * gaussian_[k]);
+  const std::size_t k = static_cast<std::size_t>(splitmix64(state)) & mask;
+  const double sigma = imaging.noise_sigma_dn;
+  const int n = w * h;
+  cv::Mat flat = radiance.reshape(1, 1);  // continuous: made above
+  const int first =
+      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(n), gaussian_.size() - k));
+  const cv::Mat table(1, static_cast<int>(gaussian_.size()), CV_32FC1,
+                      const_cast<float*>(gaussian_.data()));
+  cv::Mat head = flat.colRange(0, first);
+  cv::scaleAdd(table.colRange(static_cast<int>(k), static_cast<int>(k) + first), sigma, head, head);
+  if (first < n) {
+    cv::Mat tail = flat.colRange(first, n);
+    cv::scaleAdd(table.colRange(0, n - first), sigma, tail, tail);
   }
+  cv::Mat frame;
+  radiance.convertTo(frame, CV_8UC1);
   return frame;
 }
 
