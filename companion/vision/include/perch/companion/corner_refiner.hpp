@@ -49,7 +49,7 @@ struct CornerRefineConfig {
   bool fit_psf = true;
   double psf_min_px = 0.3;
   double psf_max_px = 2.0;
-  int max_iterations = 30;
+  int max_iterations = 10;
   double min_correlation = 0.85;  // below: keep libapriltag's corners
   double max_shift_px = 1.0;      // a larger move is a failed alignment
 };
