@@ -62,6 +62,25 @@ inline bool hit(const Surface& s, const Eigen::Vector3f& r, float& t, float& qx,
   return true;
 }
 
+// hit() for a row of n rays (x, y, 1), in a loop without branches that
+// the compiler vectorises: depth t (-1: no hit in front) and surface
+// coordinates. The sums are in hit()'s order (Eigen's unrolled dot product
+// of 3: a0 + (a1 + a2)), so both give the same bits.
+void hit_span(const Surface& s, const cv::Point2f* rays, int n, float* t, float* qx, float* qy) {
+  const float n0 = s.n.x(), n1 = s.n.y(), n2 = s.n.z();
+  const float a0 = s.rt(0, 0), a1 = s.rt(0, 1), a2 = s.rt(0, 2);
+  const float b0 = s.rt(1, 0), b1 = s.rt(1, 1), b2 = s.rt(1, 2);
+  const float ox = s.rto.x(), oy = s.rto.y(), d = s.n_dot_o;
+  for (int i = 0; i < n; ++i) {
+    const float rx = rays[i].x, ry = rays[i].y;
+    const float nr = n0 * rx + (n1 * ry + n2);
+    const float ti = d / nr;
+    t[i] = std::abs(nr) >= 1e-9f && ti > 0.0f ? ti : -1.0f;
+    qx[i] = ti * (a0 * rx + (a1 * ry + a2)) - ox;
+    qy[i] = ti * (b0 * rx + (b1 * ry + b2)) - oy;
+  }
+}
+
 inline float tag_albedo(const std::vector<TagTexture>& tags, float x, float y, float depth,
                         uint8_t& cls) {
   for (const TagTexture& tt : tags) {
@@ -379,6 +398,17 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     bx1 = std::max(bx1, b.sx1 / s);
     by1 = std::max(by1, b.sy1 / s);
   }
+  // Node rows that see the sky somewhere: the horizon's pixels are shaded
+  // one by one; every other row is the interpolated ground, with the
+  // boards' boxes hit span by span.
+  std::vector<uint8_t> sky_nodes(static_cast<std::size_t>(gh), 0);
+  for (int j = 0; j < gh; ++j) {
+    const float* node = ground_nodes.ptr<float>(j);
+    sky_nodes[j] = std::any_of(node, node + gw, [](float v) { return v < 0.0f; });
+  }
+  const int span = bx1 >= bx0 ? bx1 - bx0 + 1 : 0;
+  const std::size_t nb = boards.size() + 1;  // ground first
+  std::vector<float> span_t(nb * span), span_x(nb * span), span_y(nb * span);
   cv::Mat classes(h, w, CV_8UC1);
   for (int py = 0; py < h; ++py) {
     float* out = radiance.ptr<float>(py);
@@ -390,27 +420,67 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     const float fy = (py & 1) ? 0.5f : 0.0f;
     const int sy = py * s + s / 2;
     const bool board_row = py >= by0 && py <= by1;
+    if (sky_nodes[py / 2] || sky_nodes[py / 2 + 1]) {
+      for (int px = 0; px < w; ++px) {
+        const int i = px / 2;
+        const float fx = (px & 1) ? 0.5f : 0.0f;
+        const float a = n0[i], b = n0[i + 1], c = n1[i], d = n1[i + 1];
+        float value;
+        uint8_t k = kGround;
+        if (a < 0.0f || b < 0.0f || c < 0.0f || d < 0.0f) {
+          value = shade(ray[px].x, ray[px].y, px * s + s / 2, sy, k);  // horizon
+        } else {
+          value = (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy;
+          if (board_row && px >= bx0 && px <= bx1) {
+            const Eigen::Vector3f r(ray[px].x, ray[px].y, 1.0f);
+            float gx = 0.0f, gy = 0.0f, gt = 0.0f;
+            hit(ground, r, gt, gx, gy);  // in front: the nodes around are ground
+            float albedo = 0.0f;
+            if (board_hit(r, px * s + s / 2, sy, gt * (1.0f + 1e-5f), albedo, k))
+              value = albedo * shadow_factor(gx, gy);
+          }
+        }
+        cls[px] = k;
+        out[px] = value * light(px, dy * dy);
+      }
+      continue;
+    }
     for (int px = 0; px < w; ++px) {
       const int i = px / 2;
       const float fx = (px & 1) ? 0.5f : 0.0f;
       const float a = n0[i], b = n0[i + 1], c = n1[i], d = n1[i + 1];
-      float value;
-      uint8_t k = kGround;
-      if (a < 0.0f || b < 0.0f || c < 0.0f || d < 0.0f) {
-        value = shade(ray[px].x, ray[px].y, px * s + s / 2, sy, k);  // horizon
-      } else {
-        value = (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy;
-        if (board_row && px >= bx0 && px <= bx1) {
-          const Eigen::Vector3f r(ray[px].x, ray[px].y, 1.0f);
-          float gx = 0.0f, gy = 0.0f, gt = 0.0f;
-          hit(ground, r, gt, gx, gy);  // in front: the nodes around are ground
-          float albedo = 0.0f;
-          if (board_hit(r, px * s + s / 2, sy, gt * (1.0f + 1e-5f), albedo, k))
-            value = albedo * shadow_factor(gx, gy);
-        }
-      }
-      cls[px] = k;
+      const float value = (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy;
       out[px] = value * light(px, dy * dy);
+    }
+    std::fill(cls, cls + w, static_cast<uint8_t>(kGround));
+    if (!board_row || span == 0) continue;
+    for (std::size_t bi = 0; bi < nb; ++bi) {
+      hit_span(bi == 0 ? ground : boards[bi - 1], ray + bx0, span, &span_t[bi * span],
+               &span_x[bi * span], &span_y[bi * span]);
+    }
+    for (int j = 0; j < span; ++j) {
+      const int px = bx0 + j;
+      const int sx = px * s + s / 2;
+      // The ground's depth even when behind (hit() leaves it so): in front
+      // here, the nodes around are ground.
+      float best_t = span_t[j] * (1.0f + 1e-5f);
+      float albedo = 0.0f;
+      uint8_t k = kGround;
+      bool found = false;
+      for (std::size_t bi = 1; bi < nb; ++bi) {
+        const Surface& b = boards[bi - 1];
+        if (sx < b.sx0 || sx > b.sx1 || sy < b.sy0 || sy > b.sy1) continue;
+        const float t = span_t[bi * span + j];
+        if (!(t > 0.0f) || t > best_t) continue;
+        const float qx = span_x[bi * span + j], qy = span_y[bi * span + j];
+        if (qx < b.xmin || qx > b.xmax || qy < b.ymin || qy > b.ymax) continue;
+        albedo = tag_albedo(b.tags, qx, qy, t, k);
+        best_t = t;
+        found = true;
+      }
+      if (!found) continue;
+      cls[px] = k;
+      out[px] = (albedo * shadow_factor(span_x[j], span_y[j])) * light(px, dy * dy);
     }
   }
   // Pass 2: supersample inside the boards' boxes where the 3x3 neighbourhood
