@@ -16,7 +16,8 @@ constexpr float kPaperAlbedo = 0.88f;
 constexpr int kNoiseSize = 256;  // value-noise lattice, wraps
 
 struct TagTexture {
-  float cx, cy;  // centre, surface coordinates
+  float cx, cy;          // centre, surface coordinates
+  float x0, x1, y0, y1;  // bounding box of the outer square, surface coordinates
   float cos_yaw, sin_yaw;
   float half_outer;  // half of total_width modules
   float inv_module;  // modules per metre
@@ -84,6 +85,7 @@ void hit_span(const Surface& s, const cv::Point2f* rays, int n, float* t, float*
 inline float tag_albedo(const std::vector<TagTexture>& tags, float x, float y, float depth,
                         uint8_t& cls) {
   for (const TagTexture& tt : tags) {
+    if (x < tt.x0 || x > tt.x1 || y < tt.y0 || y > tt.y1) continue;
     const float dx = x - tt.cx;
     const float dy = y - tt.cy;
     // Inverse of p = c + Rz(yaw) (-v, u).
@@ -166,14 +168,19 @@ Renderer::Renderer(companion::Calibration calib, RendererOptions options)
   const cv::TermCriteria iterate(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-9);
   cv::undistortPoints(pixels, rays_, k, calib_.distortion_mat(), cv::noArray(), cv::noArray(),
                       iterate);
-  std::vector<cv::Point2f> centres;
-  centres.reserve(static_cast<std::size_t>(calib_.width_px) * calib_.height_px);
-  for (int y = 0; y < calib_.height_px; ++y) {
-    for (int x = 0; x < calib_.width_px; ++x)
-      centres.emplace_back(x, y);
+  const std::size_t pixel_count = static_cast<std::size_t>(calib_.width_px) * calib_.height_px;
+  if (s == 1) {
+    centre_rays_ = rays_;  // the samples are the pixel centres
+  } else {
+    std::vector<cv::Point2f> centres;
+    centres.reserve(pixel_count);
+    for (int y = 0; y < calib_.height_px; ++y) {
+      for (int x = 0; x < calib_.width_px; ++x)
+        centres.emplace_back(x, y);
+    }
+    cv::undistortPoints(centres, centre_rays_, k, calib_.distortion_mat(), cv::noArray(),
+                        cv::noArray(), iterate);
   }
-  cv::undistortPoints(centres, centre_rays_, k, calib_.distortion_mat(), cv::noArray(),
-                      cv::noArray(), iterate);
   // Ground nodes: every other pixel centre, one beyond the last pixel.
   std::vector<cv::Point2f> nodes;
   for (int j = 0; j <= calib_.height_px / 2; ++j) {
@@ -184,12 +191,23 @@ Renderer::Renderer(companion::Calibration calib, RendererOptions options)
                       iterate);
   // At least two frames' worth of draws, a power of two.
   std::size_t n = 1;
-  while (n < 2 * centres.size())
+  while (n < 2 * pixel_count)
     n <<= 1;
   gaussian_.resize(n);
   cv::RNG rng(0x5eed);
   cv::Mat draws(1, static_cast<int>(n), CV_32FC1, gaussian_.data());
   rng.fill(draws, cv::RNG::NORMAL, 0.0, 1.0);
+}
+
+cv::Mat Renderer::cached_bitmap(const std::string& family, int id) const {
+  const std::lock_guard<std::mutex> lock(bitmaps_mutex_);
+  const auto key = std::make_pair(family, id);
+  auto it = bitmaps_.find(key);
+  if (it == bitmaps_.end()) {
+    auto bitmap = tag_bitmap(family, id);
+    it = bitmaps_.emplace(key, bitmap ? *bitmap : cv::Mat()).first;
+  }
+  return it->second;
 }
 
 std::optional<Eigen::Vector2d> Renderer::project(const Eigen::Isometry3d& world_from_camera,
@@ -221,8 +239,8 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     set_plane(b, camera_from_world * world_from_pad);
     double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
     for (const auto& tag : pad.tags) {
-      auto bitmap = tag_bitmap(pad.family.name, tag.id);
-      if (!bitmap) continue;  // validated pads only carry valid ids
+      const cv::Mat bitmap = cached_bitmap(pad.family.name, tag.id);
+      if (bitmap.empty()) continue;  // validated pads only carry valid ids
       TagTexture tt;
       tt.cx = static_cast<float>(tag.centre_pad_m.x());
       tt.cy = static_cast<float>(tag.centre_pad_m.y());
@@ -233,14 +251,25 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
       tt.half_outer = static_cast<float>(module * tt.total / 2.0);
       tt.inv_module = static_cast<float>(1.0 / module);
       tt.fine_depth = static_cast<float>(calib_.fx_px * module / 2.0);
-      tt.bitmap = *bitmap;
-      b.tags.push_back(tt);
+      tt.bitmap = bitmap;
+      double tx0 = 1e9, tx1 = -1e9, ty0 = 1e9, ty1 = -1e9;
       for (const auto& c : companion::tag_corners_pad_m(tag, pad.outer_side_m(tag))) {
-        xmin = std::min(xmin, c.x());
-        xmax = std::max(xmax, c.x());
-        ymin = std::min(ymin, c.y());
-        ymax = std::max(ymax, c.y());
+        tx0 = std::min(tx0, c.x());
+        tx1 = std::max(tx1, c.x());
+        ty0 = std::min(ty0, c.y());
+        ty1 = std::max(ty1, c.y());
       }
+      // A hair wider than the square: the precise test is the module grid's.
+      const double pad_m = 1e-3 * module;
+      tt.x0 = static_cast<float>(tx0 - pad_m);
+      tt.x1 = static_cast<float>(tx1 + pad_m);
+      tt.y0 = static_cast<float>(ty0 - pad_m);
+      tt.y1 = static_cast<float>(ty1 + pad_m);
+      b.tags.push_back(tt);
+      xmin = std::min(xmin, tx0);
+      xmax = std::max(xmax, tx1);
+      ymin = std::min(ymin, ty0);
+      ymax = std::max(ymax, ty1);
     }
     xmin -= margin_m;
     xmax += margin_m;

@@ -34,8 +34,11 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -121,6 +124,11 @@ class Renderer {
   std::vector<cv::Point2f> centre_rays_;  // per pixel centre
   std::vector<cv::Point2f> ground_rays_;  // every other pixel centre (ground nodes)
   std::vector<float> gaussian_;           // N(0, 1) draws for the sensor noise
+  // Tag bitmaps by (family, id), made on first use (render() is const and
+  // may run on several threads: the cache is locked).
+  cv::Mat cached_bitmap(const std::string& family, int id) const;
+  mutable std::map<std::pair<std::string, int>, cv::Mat> bitmaps_;
+  mutable std::mutex bitmaps_mutex_;
   int sample_w_ = 0;
   int sample_h_ = 0;
 };
