@@ -120,6 +120,13 @@ void TagDetector::refine(const cv::Mat& gray, TagDetection& t) {
     warm.psf_sigma_px = psf_estimate_px_;
     warm.psf_min_px = std::max(rc.psf_min_px, psf_estimate_px_ - 0.25);
     warm.psf_max_px = std::min(rc.psf_max_px, psf_estimate_px_ + 0.25);
+    if (rc.fit_psf && ++refines_since_fit_ < std::max(1, rc.psf_refit_every)) {
+      warm.fit_psf = false;
+    }
+  }
+  if (warm.fit_psf) {
+    refines_since_fit_ = 0;
+    ++psf_fits_;
   }
   const auto r = refine_corners(gray, impl_->tag_template(t.id, rc.template_px_per_module),
                                 t.corners_px, warm);

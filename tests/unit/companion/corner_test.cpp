@@ -92,6 +92,46 @@ TEST(CornerRefiner, RemovesTheBiasOfSmallTagCorners) {
   }
 }
 
+// The camera blur is fitted on the first refinement, then re-fitted on
+// every psf_refit_every-th one only (reused in between); 1 fits every time.
+TEST(CornerRefiner, BlurIsRefittedEveryNthRefinement) {
+  const Calibration calib = *load_calibration(default_calibration_path());
+  const render::Renderer renderer(calib);
+  render::Scene scene;
+  render::TagPlacement tag;
+  tag.side_m = 0.224;
+  scene.tags.push_back(tag);
+  CameraMount down = default_mount();
+  down.lever_arm_body_m.setZero();
+  const Eigen::Isometry3d cam =
+      render::camera_pose(render::body_pose({0, 0, -12.0}, 0.05, -0.04, 0.3), down);
+  auto estimates = [&](int refit_every, long& fits) {
+    DetectorConfig config;
+    config.corner_refine.psf_refit_every = refit_every;
+    auto det = TagDetector::create(config, {0});
+    std::vector<double> out;
+    for (uint64_t f = 0; f < 6; ++f) {
+      const auto found = det->detect(renderer.render(scene, cam, render::Imaging{}, f));
+      EXPECT_EQ(found.size(), 1u);
+      EXPECT_TRUE(!found.empty() && found[0].corners_refined);
+      out.push_back(det->psf_estimate_px());
+    }
+    fits = det->psf_fits();
+    return out;
+  };
+  long fits4 = 0, fits1 = 0;
+  const std::vector<double> every4 = estimates(4, fits4);
+  EXPECT_EQ(fits4, 2);  // the 1st and the 5th
+  EXPECT_GT(every4[0], 0.0);
+  EXPECT_EQ(every4[1], every4[0]);
+  EXPECT_EQ(every4[2], every4[0]);
+  EXPECT_EQ(every4[3], every4[0]);
+  EXPECT_NEAR(every4[4], every4[0], 0.25);  // refitted, near the last one
+  EXPECT_EQ(every4[5], every4[4]);
+  estimates(1, fits1);
+  EXPECT_EQ(fits1, 6);
+}
+
 TEST(CornerRefiner, LeavesTagsAtTheImageBorderAlone) {
   const cv::Mat bitmap = (cv::Mat_<uint8_t>(4, 4) << 255, 255, 255, 255, 255, 0, 0, 255, 255, 0, 0,
                           255, 255, 255, 255, 255);

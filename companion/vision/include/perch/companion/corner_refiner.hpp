@@ -47,8 +47,16 @@ struct CornerRefineConfig {
   // included): the first guess, refined per tag when fit_psf.
   double psf_sigma_px = 0.7;
   bool fit_psf = true;
+  // The blur is the camera's and changes slowly: once a fitted one is at
+  // hand (TagDetector keeps it), it is re-fitted on every
+  // psf_refit_every-th refinement only and reused in between. 1: always.
+  int psf_refit_every = 4;
   double psf_min_px = 0.3;
   double psf_max_px = 2.0;
+  // ECC iterations per alignment. Started from libapriltag's corners (within
+  // ~0.1 px) it converges in a few; the former 30 changed no
+  // bench_vision_accuracy figure beyond 1 % of itself and cost up to 3 ms a
+  // tag where the noise kept the correlation from settling.
   int max_iterations = 10;
   double min_correlation = 0.85;  // below: keep libapriltag's corners
   double max_shift_px = 1.0;      // a larger move is a failed alignment

@@ -66,6 +66,8 @@ class TagDetector {
   long corner_refine_failures() const { return refine_failures_; }
   // The camera blur (Gaussian sigma, px) last fitted by the refinement.
   double psf_estimate_px() const { return psf_estimate_px_; }
+  // Refinements that fitted the blur (the others reused the estimate).
+  long psf_fits() const { return psf_fits_; }
 
   const DetectorConfig& config() const { return config_; }
 
@@ -79,6 +81,8 @@ class TagDetector {
   long rejected_foreign_ = 0;
   long refine_failures_ = 0;
   double psf_estimate_px_ = 0.0;  // last fitted blur; 0: none yet
+  int refines_since_fit_ = 0;     // refinements since the blur was last fitted
+  long psf_fits_ = 0;
 };
 
 }  // namespace perch::companion
