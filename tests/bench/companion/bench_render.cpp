@@ -26,10 +26,12 @@ void report(benchmark::State& state, std::vector<double>& ms, const char* prefix
 // The HIL's per-frame camera cost on a rendered 60-frame descent (12 m to
 // 0.3 m, as bench_companion_vision): render, then Pipeline::process with
 // the attitude, one thread, CPU time per frame. range(0) = 1 also runs the
-// pipeline.
+// pipeline; range(1) is the supersampling (1: the HIL lockstep's).
 void BM_DescentFrame(benchmark::State& state) {
   static const perch::bench::Descent d = perch::bench::make_descent(640, 480, 60);
-  const perch::render::Renderer renderer(d.calib);
+  perch::render::RendererOptions opt;
+  opt.supersample = static_cast<int>(state.range(1));
+  const perch::render::Renderer renderer(d.calib, opt);
   const bool process = state.range(0) != 0;
   std::vector<double> render_ms, process_ms, total_ms;
   for (auto _ : state) {
@@ -55,7 +57,13 @@ void BM_DescentFrame(benchmark::State& state) {
     report(state, total_ms, "total_");
   }
 }
-BENCHMARK(BM_DescentFrame)->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DescentFrame)
+    ->Args({0, 2})
+    ->Args({1, 2})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_RenderPad(benchmark::State& state) {
   const auto calib =
@@ -83,6 +91,8 @@ BENCHMARK(BM_RenderPad)
     ->Args({120, 2})
     ->Args({5, 2})
     ->Args({120, 1})
+    ->Args({50, 1})
+    ->Args({5, 1})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

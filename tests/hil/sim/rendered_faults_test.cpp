@@ -49,7 +49,11 @@ TEST(RenderedFaults, DecoyPadIsIgnoredAndTheRightPadIsLandedOn) {
   const RunResult r = run_landing(s, 0, rendered());
   EXPECT_TRUE(r.landed);
   EXPECT_TRUE(r.precision);
-  EXPECT_GT(r.camera.foreign_tags, 50u);  // the decoy was in view, frame after frame
+  // The decoy was in view and detected: foreign_tags counts its tags in the
+  // searched regions only (the tracked region, and whole-frame or tile
+  // searches while the pad is lost), so since the search budget
+  // (companion/vision/region_tracker.hpp) fewer frames see it: 26 here.
+  EXPECT_GT(r.camera.foreign_tags, 10u);
   EXPECT_GT(r.fused, 100u);
   EXPECT_EQ(r.rejected, 0u);
   EXPECT_LT(r.landing_error_m, 0.08);
