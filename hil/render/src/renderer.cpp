@@ -410,13 +410,14 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
   const int gw = w / 2 + 1;
   const int gh = h / 2 + 1;
   cv::Mat ground_nodes(gh, gw, CV_32FC1);  // albedo x shadow, < 0: sky
+  std::vector<float> node_t(gw), node_x(gw), node_y(gw);
   for (int j = 0; j < gh; ++j) {
     float* node = ground_nodes.ptr<float>(j);
-    const cv::Point2f* ray = &ground_rays_[static_cast<std::size_t>(j) * gw];
+    hit_span(ground, &ground_rays_[static_cast<std::size_t>(j) * gw], gw, node_t.data(),
+             node_x.data(), node_y.data());
     for (int i = 0; i < gw; ++i) {
-      float gx = 0.0f, gy = 0.0f, gt = 0.0f;
-      node[i] = hit(ground, Eigen::Vector3f(ray[i].x, ray[i].y, 1.0f), gt, gx, gy)
-                    ? ground_albedo(gx, gy) * shadow_factor(gx, gy)
+      node[i] = node_t[i] > 0.0f
+                    ? ground_albedo(node_x[i], node_y[i]) * shadow_factor(node_x[i], node_y[i])
                     : -1.0f;
     }
   }
