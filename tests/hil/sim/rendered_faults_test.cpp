@@ -149,3 +149,29 @@ TEST(RenderedScenarioKeys, PadLayoutChoosesThePadFile) {
 
 }  // namespace
 }  // namespace perch::hil
+
+namespace perch::hil {
+namespace {
+
+// Deterministic for a seed with the real renderer and detector (region
+// tracking, the search budget's tile cycle, the blur re-fit cadence all
+// included): two runs agree to the bit; another seed does not.
+TEST(RenderedLockstep, SameSeedSameRunToTheBit) {
+  const Scenario s = scenario("start: {pos_ned_m: [0.0, 0.3, -1.5]}\n");
+  const RunResult a = run_landing(s, 0, rendered());
+  const RunResult b = run_landing(s, 0, rendered());
+  ASSERT_TRUE(a.landed);
+  EXPECT_EQ(a.landing_error_m, b.landing_error_m);
+  EXPECT_EQ(a.est_rmse_m, b.est_rmse_m);
+  EXPECT_EQ(a.ticks, b.ticks);
+  EXPECT_EQ(a.fused, b.fused);
+  EXPECT_EQ(a.camera.frames, b.camera.frames);
+  EXPECT_EQ(a.camera.delivered, b.camera.delivered);
+  EXPECT_EQ(a.camera.last_frame_mean_dn, b.camera.last_frame_mean_dn);
+  EXPECT_GT(a.camera.delivered, 20u);
+  const RunResult c = run_landing(s, 1, rendered());
+  EXPECT_NE(a.landing_error_m, c.landing_error_m);
+}
+
+}  // namespace
+}  // namespace perch::hil
