@@ -16,7 +16,8 @@ constexpr float kPaperAlbedo = 0.88f;
 constexpr int kNoiseSize = 256;  // value-noise lattice, wraps
 
 struct TagTexture {
-  float cx, cy;  // centre, surface coordinates
+  float cx, cy;          // centre, surface coordinates
+  float x0, x1, y0, y1;  // bounding box of the outer square, surface coordinates
   float cos_yaw, sin_yaw;
   float half_outer;  // half of total_width modules
   float inv_module;  // modules per metre
@@ -62,9 +63,29 @@ inline bool hit(const Surface& s, const Eigen::Vector3f& r, float& t, float& qx,
   return true;
 }
 
+// hit() for a row of n rays (x, y, 1), in a loop without branches that
+// the compiler vectorises: depth t (-1: no hit in front) and surface
+// coordinates. The sums are in hit()'s order (Eigen's unrolled dot product
+// of 3: a0 + (a1 + a2)), so both give the same bits.
+void hit_span(const Surface& s, const cv::Point2f* rays, int n, float* t, float* qx, float* qy) {
+  const float n0 = s.n.x(), n1 = s.n.y(), n2 = s.n.z();
+  const float a0 = s.rt(0, 0), a1 = s.rt(0, 1), a2 = s.rt(0, 2);
+  const float b0 = s.rt(1, 0), b1 = s.rt(1, 1), b2 = s.rt(1, 2);
+  const float ox = s.rto.x(), oy = s.rto.y(), d = s.n_dot_o;
+  for (int i = 0; i < n; ++i) {
+    const float rx = rays[i].x, ry = rays[i].y;
+    const float nr = n0 * rx + (n1 * ry + n2);
+    const float ti = d / nr;
+    t[i] = std::abs(nr) >= 1e-9f && ti > 0.0f ? ti : -1.0f;
+    qx[i] = ti * (a0 * rx + (a1 * ry + a2)) - ox;
+    qy[i] = ti * (b0 * rx + (b1 * ry + b2)) - oy;
+  }
+}
+
 inline float tag_albedo(const std::vector<TagTexture>& tags, float x, float y, float depth,
                         uint8_t& cls) {
   for (const TagTexture& tt : tags) {
+    if (x < tt.x0 || x > tt.x1 || y < tt.y0 || y > tt.y1) continue;
     const float dx = x - tt.cx;
     const float dy = y - tt.cy;
     // Inverse of p = c + Rz(yaw) (-v, u).
@@ -92,6 +113,13 @@ inline uint64_t splitmix64(uint64_t& state) {
   return z ^ (z >> 31);
 }
 
+// std::floor without the libm call the baseline x86-64 target makes of it
+// (no SSE4.1 round instruction): exact for |x| < 2^31.
+inline float floor_of(float x) {
+  const float t = static_cast<float>(static_cast<int>(x));
+  return t > x ? t - 1.0f : t;
+}
+
 class ValueNoise {
  public:
   explicit ValueNoise(uint64_t seed) : table_(kNoiseSize * kNoiseSize) {
@@ -101,8 +129,8 @@ class ValueNoise {
   }
   // Bilinear interpolation of the lattice at (x, y) in cells, in [0, 1).
   float at(float x, float y) const {
-    const float fx = std::floor(x);
-    const float fy = std::floor(y);
+    const float fx = floor_of(x);
+    const float fy = floor_of(y);
     const int ix = static_cast<int>(fx) & (kNoiseSize - 1);
     const int iy = static_cast<int>(fy) & (kNoiseSize - 1);
     const int jx = (ix + 1) & (kNoiseSize - 1);
@@ -140,14 +168,19 @@ Renderer::Renderer(companion::Calibration calib, RendererOptions options)
   const cv::TermCriteria iterate(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-9);
   cv::undistortPoints(pixels, rays_, k, calib_.distortion_mat(), cv::noArray(), cv::noArray(),
                       iterate);
-  std::vector<cv::Point2f> centres;
-  centres.reserve(static_cast<std::size_t>(calib_.width_px) * calib_.height_px);
-  for (int y = 0; y < calib_.height_px; ++y) {
-    for (int x = 0; x < calib_.width_px; ++x)
-      centres.emplace_back(x, y);
+  const std::size_t pixel_count = static_cast<std::size_t>(calib_.width_px) * calib_.height_px;
+  if (s == 1) {
+    centre_rays_ = rays_;  // the samples are the pixel centres
+  } else {
+    std::vector<cv::Point2f> centres;
+    centres.reserve(pixel_count);
+    for (int y = 0; y < calib_.height_px; ++y) {
+      for (int x = 0; x < calib_.width_px; ++x)
+        centres.emplace_back(x, y);
+    }
+    cv::undistortPoints(centres, centre_rays_, k, calib_.distortion_mat(), cv::noArray(),
+                        cv::noArray(), iterate);
   }
-  cv::undistortPoints(centres, centre_rays_, k, calib_.distortion_mat(), cv::noArray(),
-                      cv::noArray(), iterate);
   // Ground nodes: every other pixel centre, one beyond the last pixel.
   std::vector<cv::Point2f> nodes;
   for (int j = 0; j <= calib_.height_px / 2; ++j) {
@@ -158,12 +191,23 @@ Renderer::Renderer(companion::Calibration calib, RendererOptions options)
                       iterate);
   // At least two frames' worth of draws, a power of two.
   std::size_t n = 1;
-  while (n < 2 * centres.size())
+  while (n < 2 * pixel_count)
     n <<= 1;
   gaussian_.resize(n);
   cv::RNG rng(0x5eed);
   cv::Mat draws(1, static_cast<int>(n), CV_32FC1, gaussian_.data());
   rng.fill(draws, cv::RNG::NORMAL, 0.0, 1.0);
+}
+
+cv::Mat Renderer::cached_bitmap(const std::string& family, int id) const {
+  const std::lock_guard<std::mutex> lock(bitmaps_mutex_);
+  const auto key = std::make_pair(family, id);
+  auto it = bitmaps_.find(key);
+  if (it == bitmaps_.end()) {
+    auto bitmap = tag_bitmap(family, id);
+    it = bitmaps_.emplace(key, bitmap ? *bitmap : cv::Mat()).first;
+  }
+  return it->second;
 }
 
 std::optional<Eigen::Vector2d> Renderer::project(const Eigen::Isometry3d& world_from_camera,
@@ -195,8 +239,8 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     set_plane(b, camera_from_world * world_from_pad);
     double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
     for (const auto& tag : pad.tags) {
-      auto bitmap = tag_bitmap(pad.family.name, tag.id);
-      if (!bitmap) continue;  // validated pads only carry valid ids
+      const cv::Mat bitmap = cached_bitmap(pad.family.name, tag.id);
+      if (bitmap.empty()) continue;  // validated pads only carry valid ids
       TagTexture tt;
       tt.cx = static_cast<float>(tag.centre_pad_m.x());
       tt.cy = static_cast<float>(tag.centre_pad_m.y());
@@ -207,14 +251,25 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
       tt.half_outer = static_cast<float>(module * tt.total / 2.0);
       tt.inv_module = static_cast<float>(1.0 / module);
       tt.fine_depth = static_cast<float>(calib_.fx_px * module / 2.0);
-      tt.bitmap = *bitmap;
-      b.tags.push_back(tt);
+      tt.bitmap = bitmap;
+      double tx0 = 1e9, tx1 = -1e9, ty0 = 1e9, ty1 = -1e9;
       for (const auto& c : companion::tag_corners_pad_m(tag, pad.outer_side_m(tag))) {
-        xmin = std::min(xmin, c.x());
-        xmax = std::max(xmax, c.x());
-        ymin = std::min(ymin, c.y());
-        ymax = std::max(ymax, c.y());
+        tx0 = std::min(tx0, c.x());
+        tx1 = std::max(tx1, c.x());
+        ty0 = std::min(ty0, c.y());
+        ty1 = std::max(ty1, c.y());
       }
+      // A hair wider than the square: the precise test is the module grid's.
+      const double pad_m = 1e-3 * module;
+      tt.x0 = static_cast<float>(tx0 - pad_m);
+      tt.x1 = static_cast<float>(tx1 + pad_m);
+      tt.y0 = static_cast<float>(ty0 - pad_m);
+      tt.y1 = static_cast<float>(ty1 + pad_m);
+      b.tags.push_back(tt);
+      xmin = std::min(xmin, tx0);
+      xmax = std::max(xmax, tx1);
+      ymin = std::min(ymin, ty0);
+      ymax = std::max(ymax, ty1);
     }
     xmin -= margin_m;
     xmax += margin_m;
@@ -355,13 +410,14 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
   const int gw = w / 2 + 1;
   const int gh = h / 2 + 1;
   cv::Mat ground_nodes(gh, gw, CV_32FC1);  // albedo x shadow, < 0: sky
+  std::vector<float> node_t(gw), node_x(gw), node_y(gw);
   for (int j = 0; j < gh; ++j) {
     float* node = ground_nodes.ptr<float>(j);
-    const cv::Point2f* ray = &ground_rays_[static_cast<std::size_t>(j) * gw];
+    hit_span(ground, &ground_rays_[static_cast<std::size_t>(j) * gw], gw, node_t.data(),
+             node_x.data(), node_y.data());
     for (int i = 0; i < gw; ++i) {
-      float gx = 0.0f, gy = 0.0f, gt = 0.0f;
-      node[i] = hit(ground, Eigen::Vector3f(ray[i].x, ray[i].y, 1.0f), gt, gx, gy)
-                    ? ground_albedo(gx, gy) * shadow_factor(gx, gy)
+      node[i] = node_t[i] > 0.0f
+                    ? ground_albedo(node_x[i], node_y[i]) * shadow_factor(node_x[i], node_y[i])
                     : -1.0f;
     }
   }
@@ -372,6 +428,17 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     bx1 = std::max(bx1, b.sx1 / s);
     by1 = std::max(by1, b.sy1 / s);
   }
+  // Node rows that see the sky somewhere: the horizon's pixels are shaded
+  // one by one; every other row is the interpolated ground, with the
+  // boards' boxes hit span by span.
+  std::vector<uint8_t> sky_nodes(static_cast<std::size_t>(gh), 0);
+  for (int j = 0; j < gh; ++j) {
+    const float* node = ground_nodes.ptr<float>(j);
+    sky_nodes[j] = std::any_of(node, node + gw, [](float v) { return v < 0.0f; });
+  }
+  const int span = bx1 >= bx0 ? bx1 - bx0 + 1 : 0;
+  const std::size_t nb = boards.size() + 1;  // ground first
+  std::vector<float> span_t(nb * span), span_x(nb * span), span_y(nb * span);
   cv::Mat classes(h, w, CV_8UC1);
   for (int py = 0; py < h; ++py) {
     float* out = radiance.ptr<float>(py);
@@ -383,27 +450,67 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     const float fy = (py & 1) ? 0.5f : 0.0f;
     const int sy = py * s + s / 2;
     const bool board_row = py >= by0 && py <= by1;
+    if (sky_nodes[py / 2] || sky_nodes[py / 2 + 1]) {
+      for (int px = 0; px < w; ++px) {
+        const int i = px / 2;
+        const float fx = (px & 1) ? 0.5f : 0.0f;
+        const float a = n0[i], b = n0[i + 1], c = n1[i], d = n1[i + 1];
+        float value;
+        uint8_t k = kGround;
+        if (a < 0.0f || b < 0.0f || c < 0.0f || d < 0.0f) {
+          value = shade(ray[px].x, ray[px].y, px * s + s / 2, sy, k);  // horizon
+        } else {
+          value = (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy;
+          if (board_row && px >= bx0 && px <= bx1) {
+            const Eigen::Vector3f r(ray[px].x, ray[px].y, 1.0f);
+            float gx = 0.0f, gy = 0.0f, gt = 0.0f;
+            hit(ground, r, gt, gx, gy);  // in front: the nodes around are ground
+            float albedo = 0.0f;
+            if (board_hit(r, px * s + s / 2, sy, gt * (1.0f + 1e-5f), albedo, k))
+              value = albedo * shadow_factor(gx, gy);
+          }
+        }
+        cls[px] = k;
+        out[px] = value * light(px, dy * dy);
+      }
+      continue;
+    }
     for (int px = 0; px < w; ++px) {
       const int i = px / 2;
       const float fx = (px & 1) ? 0.5f : 0.0f;
       const float a = n0[i], b = n0[i + 1], c = n1[i], d = n1[i + 1];
-      float value;
-      uint8_t k = kGround;
-      if (a < 0.0f || b < 0.0f || c < 0.0f || d < 0.0f) {
-        value = shade(ray[px].x, ray[px].y, px * s + s / 2, sy, k);  // horizon
-      } else {
-        value = (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy;
-        if (board_row && px >= bx0 && px <= bx1) {
-          const Eigen::Vector3f r(ray[px].x, ray[px].y, 1.0f);
-          float gx = 0.0f, gy = 0.0f, gt = 0.0f;
-          hit(ground, r, gt, gx, gy);  // in front: the nodes around are ground
-          float albedo = 0.0f;
-          if (board_hit(r, px * s + s / 2, sy, gt * (1.0f + 1e-5f), albedo, k))
-            value = albedo * shadow_factor(gx, gy);
-        }
-      }
-      cls[px] = k;
+      const float value = (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy;
       out[px] = value * light(px, dy * dy);
+    }
+    std::fill(cls, cls + w, static_cast<uint8_t>(kGround));
+    if (!board_row || span == 0) continue;
+    for (std::size_t bi = 0; bi < nb; ++bi) {
+      hit_span(bi == 0 ? ground : boards[bi - 1], ray + bx0, span, &span_t[bi * span],
+               &span_x[bi * span], &span_y[bi * span]);
+    }
+    for (int j = 0; j < span; ++j) {
+      const int px = bx0 + j;
+      const int sx = px * s + s / 2;
+      // The ground's depth even when behind (hit() leaves it so): in front
+      // here, the nodes around are ground.
+      float best_t = span_t[j] * (1.0f + 1e-5f);
+      float albedo = 0.0f;
+      uint8_t k = kGround;
+      bool found = false;
+      for (std::size_t bi = 1; bi < nb; ++bi) {
+        const Surface& b = boards[bi - 1];
+        if (sx < b.sx0 || sx > b.sx1 || sy < b.sy0 || sy > b.sy1) continue;
+        const float t = span_t[bi * span + j];
+        if (!(t > 0.0f) || t > best_t) continue;
+        const float qx = span_x[bi * span + j], qy = span_y[bi * span + j];
+        if (qx < b.xmin || qx > b.xmax || qy < b.ymin || qy > b.ymax) continue;
+        albedo = tag_albedo(b.tags, qx, qy, t, k);
+        best_t = t;
+        found = true;
+      }
+      if (!found) continue;
+      cls[px] = k;
+      out[px] = (albedo * shadow_factor(span_x[j], span_y[j])) * light(px, dy * dy);
     }
   }
   // Pass 2: supersample inside the boards' boxes where the 3x3 neighbourhood
@@ -452,19 +559,28 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     cv::filter2D(radiance, radiance, -1, kernel);
   }
   // Sensor noise from the renderer's table of N(0, 1) draws, read from an
-  // offset given by the seed (a frame's pixels get distinct draws; frames
-  // with different seeds, different windows), then rounding and saturation.
-  cv::Mat frame(h, w, CV_8UC1);
+  // offset given by the seed (a frame's pixels get distinct draws, in row
+  // order, wrapping at the table's end; frames with different seeds,
+  // different windows), then rounding and saturation (OpenCV's vectorised
+  // scaleAdd and convertTo).
   uint64_t state = noise_seed;
   const std::size_t mask = gaussian_.size() - 1;
-  std::size_t k = static_cast<std::size_t>(splitmix64(state)) & mask;
-  const float sigma = static_cast<float>(imaging.noise_sigma_dn);
-  for (int y = 0; y < h; ++y) {
-    const float* in = radiance.ptr<float>(y);
-    uint8_t* out = frame.ptr<uint8_t>(y);
-    for (int x = 0; x < w; ++x, k = (k + 1) & mask)
-      out[x] = cv::saturate_cast<uint8_t>(in[x] + sigma * gaussian_[k]);
+  const std::size_t k = static_cast<std::size_t>(splitmix64(state)) & mask;
+  const double sigma = imaging.noise_sigma_dn;
+  const int n = w * h;
+  cv::Mat flat = radiance.reshape(1, 1);  // continuous: made above
+  const int first =
+      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(n), gaussian_.size() - k));
+  const cv::Mat table(1, static_cast<int>(gaussian_.size()), CV_32FC1,
+                      const_cast<float*>(gaussian_.data()));
+  cv::Mat head = flat.colRange(0, first);
+  cv::scaleAdd(table.colRange(static_cast<int>(k), static_cast<int>(k) + first), sigma, head, head);
+  if (first < n) {
+    cv::Mat tail = flat.colRange(first, n);
+    cv::scaleAdd(table.colRange(0, n - first), sigma, tail, tail);
   }
+  cv::Mat frame;
+  radiance.convertTo(frame, CV_8UC1);
   return frame;
 }
 

@@ -49,7 +49,11 @@ TEST(RenderedFaults, DecoyPadIsIgnoredAndTheRightPadIsLandedOn) {
   const RunResult r = run_landing(s, 0, rendered());
   EXPECT_TRUE(r.landed);
   EXPECT_TRUE(r.precision);
-  EXPECT_GT(r.camera.foreign_tags, 50u);  // the decoy was in view, frame after frame
+  // The decoy was in view and detected: foreign_tags counts its tags in the
+  // searched regions only (the tracked region, and whole-frame or tile
+  // searches while the pad is lost), so since the search budget
+  // (companion/vision/region_tracker.hpp) fewer frames see it: 26 here.
+  EXPECT_GT(r.camera.foreign_tags, 10u);
   EXPECT_GT(r.fused, 100u);
   EXPECT_EQ(r.rejected, 0u);
   EXPECT_LT(r.landing_error_m, 0.08);
@@ -141,6 +145,32 @@ TEST(RenderedScenarioKeys, PadLayoutChoosesThePadFile) {
   const double cam_z = sim_config(s, 0).airframe.camera_pos_body_m.z();
   EXPECT_NEAR(o.landing_point_body_m.z(), 2.0 - cam_z, 0.02) << o.landing_point_body_m.transpose();
   EXPECT_NEAR(o.landing_point_body_m.head<2>().norm(), 0.0, 0.03);
+}
+
+}  // namespace
+}  // namespace perch::hil
+
+namespace perch::hil {
+namespace {
+
+// Deterministic for a seed with the real renderer and detector (region
+// tracking, the search budget's tile cycle, the blur re-fit cadence all
+// included): two runs agree to the bit; another seed does not.
+TEST(RenderedLockstep, SameSeedSameRunToTheBit) {
+  const Scenario s = scenario("start: {pos_ned_m: [0.0, 0.3, -1.5]}\n");
+  const RunResult a = run_landing(s, 0, rendered());
+  const RunResult b = run_landing(s, 0, rendered());
+  ASSERT_TRUE(a.landed);
+  EXPECT_EQ(a.landing_error_m, b.landing_error_m);
+  EXPECT_EQ(a.est_rmse_m, b.est_rmse_m);
+  EXPECT_EQ(a.ticks, b.ticks);
+  EXPECT_EQ(a.fused, b.fused);
+  EXPECT_EQ(a.camera.frames, b.camera.frames);
+  EXPECT_EQ(a.camera.delivered, b.camera.delivered);
+  EXPECT_EQ(a.camera.last_frame_mean_dn, b.camera.last_frame_mean_dn);
+  EXPECT_GT(a.camera.delivered, 20u);
+  const RunResult c = run_landing(s, 1, rendered());
+  EXPECT_NE(a.landing_error_m, c.landing_error_m);
 }
 
 }  // namespace
