@@ -15,7 +15,8 @@ add_library(perch_hil_realtime STATIC
   src/child_process.cpp
   src/frame_streamer.cpp
   src/realtime_run.cpp
-  src/realtime_json.cpp)
+  src/realtime_json.cpp
+  src/clock.cpp)
 add_library(perch::hil_realtime ALIAS perch_hil_realtime)
 target_include_directories(perch_hil_realtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(perch_hil_realtime

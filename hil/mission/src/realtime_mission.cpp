@@ -1,8 +1,5 @@
 #include "perch/hil/realtime_mission.hpp"
 
-#include <sys/resource.h>
-#include <time.h>
-
 #include <cmath>
 #include <fstream>
 
@@ -12,6 +9,7 @@
 #include "perch/companion/frame_source.hpp"
 #include "perch/companion/mount.hpp"
 #include "perch/hil/child_process.hpp"
+#include "perch/hil/clock.hpp"
 #include "perch/hil/frame_streamer.hpp"
 #include "perch/hil/pty.hpp"
 #include "perch/mission/mission_yaml.hpp"
@@ -22,19 +20,6 @@ namespace {
 
 using companion::make_error;
 constexpr uint64_t kCameraStream = 211;
-
-void sleep_until_mono_us(int64_t t_us) {
-  timespec ts{static_cast<time_t>(t_us / 1000000), static_cast<long>((t_us % 1000000) * 1000)};
-  while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
-  }
-}
-
-double cpu_self_s() {
-  rusage ru{};
-  ::getrusage(RUSAGE_SELF, &ru);
-  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-         static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
-}
 
 // The simulated airframe's camera as a mount file for the companion.
 companion::CameraMount write_mount(const std::string& path, const sim::Airframe& a,

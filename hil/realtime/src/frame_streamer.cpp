@@ -1,24 +1,15 @@
 #include "perch/hil/frame_streamer.hpp"
 
 #include <sys/resource.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 
 #include "perch/companion/frame_source.hpp"
+#include "perch/hil/clock.hpp"
 
 namespace perch::hil {
-namespace {
-
-void sleep_until_mono_us(int64_t t_us) {
-  timespec ts{static_cast<time_t>(t_us / 1000000), static_cast<long>((t_us % 1000000) * 1000)};
-  while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
-  }
-}
-
-}  // namespace
 
 FrameStreamer::FrameStreamer(const render::Renderer& renderer, render::Scene scene,
                              render::Imaging imaging, companion::FrameChannelServer& server)

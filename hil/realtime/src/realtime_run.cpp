@@ -1,8 +1,5 @@
 #include "perch/hil/realtime_run.hpp"
 
-#include <sys/resource.h>
-#include <time.h>
-
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -13,6 +10,7 @@
 #include "perch/fc/mavlink_endpoint.hpp"
 #include "perch/fc/precland_host.hpp"
 #include "perch/hil/child_process.hpp"
+#include "perch/hil/clock.hpp"
 #include "perch/hil/closed_loop.hpp"
 #include "perch/hil/frame_streamer.hpp"
 #include "perch/hil/landing_sequence.hpp"
@@ -30,19 +28,6 @@ constexpr uint64_t kCameraStream = 201, kToCompanionStream = 202, kToFcStream = 
 
 int64_t mono_us() {
   return companion::monotonic_us();
-}
-
-void sleep_until_mono_us(int64_t t_us) {
-  timespec ts{static_cast<time_t>(t_us / 1000000), static_cast<long>((t_us % 1000000) * 1000)};
-  while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
-  }
-}
-
-double cpu_self_s() {
-  rusage ru{};
-  ::getrusage(RUSAGE_SELF, &ru);
-  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-         static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
 }
 
 double wrap_deg(double a) {
