@@ -1,8 +1,12 @@
 #include "perch/companion/serial_port.hpp"
 
+#include <fcntl.h>
 #include <libserial/SerialPort.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
-#include <filesystem>
+#include <cerrno>
+#include <cstring>
 
 namespace perch::companion {
 namespace {
@@ -38,10 +42,51 @@ bool baud_rate(int baud, LibSerial::BaudRate& out) {
   }
 }
 
+// What is wrong with `device` as a serial port, or "" when it is a
+// terminal. Checked before libserial sees the path: libserial opens anything
+// and then throws from its termios calls, and from its destructor too (which
+// terminates the program) when the open file is not a tty.
+std::string not_a_serial_port(const std::string& device) {
+  struct stat st {};
+  if (::stat(device.c_str(), &st) != 0) {
+    if (errno == ENOENT) return "no such device (nothing exists at this path)";
+    return std::string("cannot inspect the path: ") + std::strerror(errno);
+  }
+  if (S_ISDIR(st.st_mode)) return "is a directory, not a serial device";
+  if (S_ISREG(st.st_mode))
+    return "is a regular file, not a serial device (expected a tty such as /dev/ttyUSB0, "
+           "/dev/ttyAMA0 or a /dev/pts/N pseudo-terminal)";
+  if (S_ISFIFO(st.st_mode)) return "is a FIFO, not a serial device";
+  if (S_ISSOCK(st.st_mode)) return "is a socket, not a serial device";
+  if (S_ISBLK(st.st_mode)) return "is a block device, not a serial device";
+  if (!S_ISCHR(st.st_mode)) return "is not a device file";
+  // A character device: only a terminal has serial line settings. O_NONBLOCK
+  // so that a modem line without carrier does not block this probe.
+  const int fd = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return std::string("cannot open: ") + std::strerror(errno);
+  const bool tty = ::isatty(fd) == 1;
+  ::close(fd);
+  if (!tty) return "is a character device but not a terminal (tty): it has no serial line settings";
+  return "";
+}
+
 }  // namespace
 
 struct SerialPort::Impl {
   LibSerial::SerialPort port;
+
+  // libserial's destructor closes an open port again and throws when that
+  // fails, which terminates the program: close here, and when even that
+  // throws (the device vanished: USB unplugged, pty closed) leak this one
+  // object rather than let it run.
+  static void close_quietly(std::unique_ptr<Impl>& impl) {
+    if (!impl || !impl->port.IsOpen()) return;
+    try {
+      impl->port.Close();
+    } catch (const std::exception&) {
+      static_cast<void>(impl.release());
+    }
+  }
 };
 
 Expected<SerialPort> SerialPort::open(const std::string& device, int baud) {
@@ -50,7 +95,8 @@ Expected<SerialPort> SerialPort::open(const std::string& device, int baud) {
     return make_error("serial " + device + ": unsupported baud rate " + std::to_string(baud) +
                       " (57600, 115200, 230400, 460800, 500000, 921600, 1000000, 1500000)");
   }
-  if (!std::filesystem::exists(device)) return make_error("serial " + device + ": no such device");
+  const std::string problem = not_a_serial_port(device);
+  if (!problem.empty()) return make_error("serial " + device + ": " + problem);
   auto impl = std::make_unique<Impl>();
   try {
     impl->port.Open(device);
@@ -60,6 +106,7 @@ Expected<SerialPort> SerialPort::open(const std::string& device, int baud) {
     impl->port.SetStopBits(LibSerial::StopBits::STOP_BITS_1);
     impl->port.SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
   } catch (const std::exception& e) {
+    Impl::close_quietly(impl);
     return make_error("serial " + device + ": " + e.what());
   }
   return SerialPort(device, std::move(impl));
@@ -70,16 +117,7 @@ SerialPort::SerialPort(std::string device, std::unique_ptr<Impl> impl)
 SerialPort::SerialPort(SerialPort&&) noexcept = default;
 SerialPort& SerialPort::operator=(SerialPort&&) noexcept = default;
 SerialPort::~SerialPort() {
-  if (impl_ && impl_->port.IsOpen()) {
-    try {
-      impl_->port.Close();
-    } catch (const std::exception&) {
-      // The device vanished (USB unplugged, pty closed). libserial's own
-      // destructor would retry Close() and throw from a destructor, which
-      // terminates; leaking this one object is the lesser evil.
-      static_cast<void>(impl_.release());
-    }
-  }
+  Impl::close_quietly(impl_);
 }
 
 Expected<std::vector<uint8_t>> SerialPort::read_some(int timeout_ms) {

@@ -4,9 +4,11 @@
 
 #include <fcntl.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 
@@ -265,10 +267,56 @@ TEST(SerialPort, RoundTripOverARealPty) {
   port = make_error("closed");  // close the port before its pty master
   ::close(master);
 
-  EXPECT_NE(SerialPort::open("/dev/ttyNOPE", 921600).error().find("no such device"),
-            std::string::npos);
   EXPECT_NE(SerialPort::open(slave, 12345).error().find("unsupported baud rate 12345"),
             std::string::npos);
+}
+
+// Opening something that is not a tty is an error value naming the path and
+// what is there; libserial used to throw from its destructor on a regular
+// file or /dev/null, which terminated the program (and with it this test).
+class SerialPortBadPath : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/perch-serial-test-XXXXXX";
+    ASSERT_NE(::mkdtemp(tmpl), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  static void expect_error(const std::string& path, const std::string& problem) {
+    const auto port = SerialPort::open(path, 921600);
+    ASSERT_FALSE(port.ok()) << path << " opened";
+    EXPECT_NE(port.error().find("serial " + path + ": "), std::string::npos) << port.error();
+    EXPECT_NE(port.error().find(problem), std::string::npos) << port.error();
+  }
+  std::string dir_;
+};
+
+TEST_F(SerialPortBadPath, MissingPath) {
+  expect_error(dir_ + "/ttyNOPE", "no such device (nothing exists at this path)");
+  // A dangling symlink (a udev name whose adapter is unplugged) is missing too.
+  std::filesystem::create_symlink(dir_ + "/gone", dir_ + "/ttyFC");
+  expect_error(dir_ + "/ttyFC", "no such device");
+}
+
+TEST_F(SerialPortBadPath, RegularFile) {
+  const std::string path = dir_ + "/not-a-port.bin";
+  std::ofstream(path) << "MAVLink log, not a port";
+  expect_error(path, "is a regular file, not a serial device");
+  EXPECT_EQ(std::filesystem::file_size(path), 23u);  // untouched
+}
+
+TEST_F(SerialPortBadPath, Directory) {
+  expect_error(dir_, "is a directory, not a serial device");
+}
+
+TEST_F(SerialPortBadPath, CharacterDeviceThatIsNotATerminal) {
+  expect_error("/dev/null", "is a character device but not a terminal (tty)");
+}
+
+TEST_F(SerialPortBadPath, Fifo) {
+  const std::string path = dir_ + "/fifo";
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  expect_error(path, "is a FIFO, not a serial device");
 }
 
 }  // namespace

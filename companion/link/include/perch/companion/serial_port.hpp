@@ -14,6 +14,11 @@ namespace perch::companion {
 
 class SerialPort {
  public:
+  /// Opens a terminal device (a UART, USB serial adapter or pty slave).
+  /// Anything else is an error value naming the path and what is there
+  /// instead (nothing, a directory, a regular file, a FIFO, a socket, a block
+  /// device, a character device that is not a tty); so is an unsupported
+  /// baud rate or a failed open (the system's reason). No exception escapes.
   static Expected<SerialPort> open(const std::string& device, int baud);
   SerialPort(SerialPort&&) noexcept;
   SerialPort& operator=(SerialPort&&) noexcept;
