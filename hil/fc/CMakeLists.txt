@@ -8,6 +8,7 @@ add_library(perch_fc STATIC
   src/attitude_control.cpp
   src/position_control.cpp
   src/land_detector.cpp
+  src/touchdown.cpp
   src/modes.cpp
   src/flight_controller.cpp
   src/tuning.cpp

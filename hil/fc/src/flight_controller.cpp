@@ -37,6 +37,7 @@ FlightController::FlightController(const FcParams& p)
       att_(p.attitude),
       pos_(p.position),
       land_(p.land_detector),
+      touchdown_(p.touchdown),
       out_(mixer_.idle(false)) {
   status_.thr_hover = pos_.thr_hover();
 }
@@ -90,6 +91,7 @@ CommandResult FlightController::arm() {
   status_.armed = true;
   status_.home_ned_m = in_.pos_ned_m;
   landed_idle_s_ = 0;
+  crash_timer_s_ = 0;
   flying_ = false;
   land_.set_landed(true);
   hold_here();
@@ -172,6 +174,7 @@ const std::vector<double>& FlightController::update(const FcInput& in) {
     att_.reset();
     pos_.reset_xy();
     pos_.reset_z(pos_.thr_hover());
+    touchdown_.reset();
   }
   if (!flying_) {
     out_ = mixer_.idle(true);
@@ -188,6 +191,7 @@ const std::vector<double>& FlightController::update(const FcInput& in) {
   }
   landed_idle_s_ = 0;
   run_flight(dt);
+  if (crash_check(dt)) return out_;
 
   const bool lower = mixer_.limits().throttle_lower;
   if (land_.update(lower, in_.accel_ned_mps2, in_.gyro_body_rps, in_.vel_ned_mps.z(), dt)) {
@@ -205,6 +209,30 @@ const std::vector<double>& FlightController::update(const FcInput& in) {
   else
     status_.landed_state = LandedState::in_air;
   return out_;
+}
+
+bool FlightController::crash_check(double dt) {
+  // ArduCopter's crash check (crash_check.cpp): in an automatic mode, the
+  // attitude has been more than CRASH_CHECK_ANGLE_DEVIATION_DEG 30° off its
+  // target for CRASH_CHECK_TRIGGER_SEC 2 s without moving fast (a vehicle on
+  // its side or back on the ground, or hung in a structure): disarm, so the
+  // motors do not run on a wreck. The angle is between the target's and the
+  // body's thrust axes.
+  const Eigen::Vector3d z_body = in_.q_ned_body * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d z_tgt = status_.attitude_target * Eigen::Vector3d::UnitZ();
+  const double err_rad = std::acos(constrain(z_body.dot(z_tgt), -1.0, 1.0));
+  const bool candidate = status_.mode != Mode::stabilize && err_rad > p_.crash_angle_rad &&
+                         in_.vel_ned_mps.norm() < p_.crash_speed_max_mps;
+  crash_timer_s_ = candidate ? crash_timer_s_ + dt : 0.0;
+  if (crash_timer_s_ < p_.crash_trigger_s) return false;
+  crash_timer_s_ = 0;
+  ++status_.crash_disarms;
+  text(kSeverityWarning, "Crash: Disarming");
+  disarm(true);
+  out_ = mixer_.idle(false);
+  status_.landed_state = LandedState::on_ground;
+  status_.throttle = 0;
+  return true;
 }
 
 void FlightController::run_flight(double dt) {
@@ -297,34 +325,22 @@ void FlightController::run_flight(double dt) {
       break;
   }
 
-  // Touchdown suspected (ArduCopter's land_complete_maybe): descending in a
-  // landing, the controller asks for well under hover thrust and the vehicle
-  // does not sink. The horizontal controller then only holds still and the
-  // collective spools down.
+  // Touchdown suspected (touchdown.hpp): in a landing, the vehicle stopped
+  // sinking against the commanded descent while the rotors carry well under
+  // its weight and it does not fall as free air would make it. The
+  // horizontal controller then only levels and the collective spools down.
   const bool landing_now =
       status_.mode == Mode::land || (status_.mode == Mode::rtl && rtl_ == RtlSub::land);
-  // "Does not sink": slower than 40 % of the commanded descent. A foot that
-  // touches first makes the frame rock (vertical speed of either sign) but
-  // never lets it sink at the commanded rate again, so the timer keeps
-  // running through the bounce. Once suspected, the touchdown holds until the
-  // landing asks to climb or ends: re-arming the full thrust on a bounce
-  // would lift the vehicle and walk it downwind.
-  // Only after it has been sinking at the commanded rate (entering LAND or
-  // the cone from a hover is not a touchdown).
-  if (!landing_now || vzff <= 0.05)
-    sinking_seen_ = false;
-  else if (v.z() > 0.7 * vzff)
-    sinking_seen_ = true;
-  const bool sinking_blocked = sinking_seen_ && v.z() < 0.4 * vzff;
-  touchdown_timer_s_ = sinking_blocked ? touchdown_timer_s_ + dt : 0.0;
-  // Falling clearly faster than commanded means it was not on the ground (a
-  // vertical gust can stall the descent for 0.1 s in the air): release.
-  if (!landing_now || vzff < 0 || v.z() > vzff + 0.25) touchdown_latched_ = false;
-  if (landing_now && touchdown_timer_s_ >= 0.1) touchdown_latched_ = true;
-  // The land detector's "maybe" (throttle at its lower limit, small
-  // accelerations) can also hold briefly in a fast descent: it softens
-  // without latching, as before.
-  const bool soft = touchdown_latched_ || (landing_now && land_.maybe_landed());
+  TouchdownInput td;
+  td.landing = landing_now;
+  td.descent_cmd_mps = vzff;
+  td.vel_down_mps = v.z();
+  td.accel_down_mps2 = in_.accel_ned_mps2.z();
+  td.thrust_frac = status_.throttle / std::max(pos_.thr_hover(), 0.05);
+  td.tilt_rad = std::acos(constrain(in_.q_ned_body.toRotationMatrix()(2, 2), -1.0, 1.0));
+  td.rate_rps = in_.gyro_body_rps.norm();
+  td.land_detector_maybe = land_.maybe_landed();
+  const bool soft = touchdown_.update(td, dt);
 
   double thrust;
   Eigen::Quaterniond q_tgt;
@@ -383,6 +399,7 @@ void FlightController::run_flight(double dt) {
 
   status_.throttle = thrust;
   status_.touchdown_suspected = soft;
+  status_.touchdown = touchdown_.counters();
   status_.thr_hover = pos_.thr_hover();
   status_.attitude_target = q_tgt;
   status_.rate_target_body_rps = rate_tgt;

@@ -4,7 +4,7 @@ perch_add_gtest(perch_sim_unit_tests
   LIBS perch::sim)
 
 perch_add_gtest(perch_fc_unit_tests
-  SOURCES fc_core_test.cpp fc_closed_loop_test.cpp
+  SOURCES fc_core_test.cpp fc_closed_loop_test.cpp fc_touchdown_test.cpp fc_raised_home_test.cpp
   LIBS perch::hil_lockstep)
 
 perch_add_gtest(perch_hil_scenario_tests

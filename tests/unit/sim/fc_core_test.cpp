@@ -131,5 +131,48 @@ TEST(Commands, ArduCopterPreconditions) {
   EXPECT_TRUE(fc.take_status_texts().empty());
 }
 
+TEST(Commands, CrashCheckDisarmsAVehicleOnItsBackAfterTwoSeconds) {
+  // ArduCopter's crash check: > 30° off the attitude target for 2 s, slower
+  // than 10 m/s, outside STABILIZE. Here the vehicle lies on its back.
+  FlightController fc(params_qav210());
+  FcInput in;
+  fc.update(in);
+  ASSERT_EQ(fc.set_mode(Mode::guided), CommandResult::accepted);
+  ASSERT_EQ(fc.arm(), CommandResult::accepted);
+  ASSERT_EQ(fc.takeoff(3), CommandResult::accepted);
+  in.q_ned_body = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  auto run = [&](double seconds) {
+    for (double t = 0; t < seconds; t += 0.0025) {
+      in.time_us += 2500;
+      fc.update(in);
+    }
+  };
+  run(1.9);
+  EXPECT_TRUE(fc.status().armed);
+  run(0.2);
+  EXPECT_FALSE(fc.status().armed);
+  EXPECT_EQ(fc.status().crash_disarms, 1u);
+  bool saw_crash = false;
+  for (const StatusText& t : fc.take_status_texts())
+    saw_crash |= t.text == "Crash: Disarming";
+  EXPECT_TRUE(saw_crash);
+
+  // Tumbling through the air faster than 10 m/s is not a crash (yet).
+  FlightController fast(params_qav210());
+  in = FcInput{};
+  fast.update(in);
+  ASSERT_EQ(fast.set_mode(Mode::guided), CommandResult::accepted);
+  ASSERT_EQ(fast.arm(), CommandResult::accepted);
+  ASSERT_EQ(fast.takeoff(3), CommandResult::accepted);
+  in.q_ned_body = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  in.vel_ned_mps = {0, 0, -12};
+  for (int i = 0; i < 1200; ++i) {
+    in.time_us += 2500;
+    fast.update(in);
+  }
+  EXPECT_TRUE(fast.status().armed);
+  EXPECT_EQ(fast.status().crash_disarms, 0u);
+}
+
 }  // namespace
 }  // namespace perch::fc

@@ -30,6 +30,7 @@
 #include "perch/fc/modes.hpp"
 #include "perch/fc/params.hpp"
 #include "perch/fc/position_control.hpp"
+#include "perch/fc/touchdown.hpp"
 
 namespace perch::fc {
 
@@ -58,15 +59,20 @@ struct FcParams {
   AttitudeParams attitude;
   PositionParams position;
   LandDetectorParams land_detector;
+  TouchdownParams touchdown;
   double land_speed_mps = 0.5;    // LAND_SPEED 50
   double land_alt_low_m = 10.0;   // LAND_ALT_LOW 1000
   double rtl_alt_m = 15.0;        // RTL_ALT 1500
   double rtl_loit_time_s = 5.0;   // RTL_LOIT_TIME 5000
   double disarm_delay_s = 10.0;   // DISARM_DELAY
   double guided_timeout_s = 3.0;  // GUID_TIMEOUT
-  /// Touchdown suspected: time to unload the collective from hover to idle
+  /// Touchdown suspected (touchdown.hpp): time to unload the collective from hover to idle
   /// while levelling (ArduCopter spools down within a few tenths).
   double touchdown_spool_s = 0.15;
+  /// Crash check (ArduCopter crash_check.cpp): attitude error, time, speed.
+  double crash_angle_rad = 0.5236;    // CRASH_CHECK_ANGLE_DEVIATION_DEG 30
+  double crash_trigger_s = 2.0;       // CRASH_CHECK_TRIGGER_SEC
+  double crash_speed_max_mps = 10.0;  // CRASH_CHECK_SPEED_MAX
   double pilot_angle_max_rad = 0.5236;
   double pilot_yaw_rate_max_rps = 3.14;
 };
@@ -120,7 +126,9 @@ struct FcStatus {
   Eigen::Vector3d vel_target_ned_mps = Eigen::Vector3d::Zero();
   bool precland_active = false;
   bool touchdown_suspected = false;  // horizontal control softened
+  TouchdownCounters touchdown;       // latches and releases by reason
   uint64_t mixer_saturations = 0;
+  uint32_t crash_disarms = 0;  // crash check fired ("Crash: Disarming")
 };
 
 class FlightController {
@@ -163,6 +171,8 @@ class FlightController {
   void enter_mode(Mode m);
   void hold_here();
   void run_flight(double dt_s);
+  /// True when it disarmed the vehicle this tick.
+  bool crash_check(double dt_s);
   double land_descent_mps() const;
 
   FcParams p_;
@@ -170,6 +180,7 @@ class FlightController {
   AttitudeControl att_;
   PositionControl pos_;
   LandDetector land_;
+  TouchdownDetector touchdown_;
   FcInput in_;
   FcStatus status_;
   PilotInput pilot_;
@@ -179,9 +190,7 @@ class FlightController {
   bool have_time_ = false;
   bool flying_ = false;  // spooled and controlling (not idling on the ground)
   double landed_idle_s_ = 0;
-  double touchdown_timer_s_ = 0;
-  bool touchdown_latched_ = false;
-  bool sinking_seen_ = false;
+  double crash_timer_s_ = 0;
   // Targets of the running mode.
   GuidedSub guided_ = GuidedSub::idle;
   RtlSub rtl_ = RtlSub::climb;
