@@ -49,7 +49,8 @@ bool baud_rate(int baud, LibSerial::BaudRate& out) {
 std::string not_a_serial_port(const std::string& device) {
   struct stat st {};
   if (::stat(device.c_str(), &st) != 0) {
-    if (errno == ENOENT) return "no such device (nothing exists at this path)";
+    // Worded as other tools and tests expect it ("serial PATH: no such device").
+    if (errno == ENOENT) return "no such device";
     return std::string("cannot inspect the path: ") + std::strerror(errno);
   }
   if (S_ISDIR(st.st_mode)) return "is a directory, not a serial device";

@@ -292,7 +292,7 @@ class SerialPortBadPath : public ::testing::Test {
 };
 
 TEST_F(SerialPortBadPath, MissingPath) {
-  expect_error(dir_ + "/ttyNOPE", "no such device (nothing exists at this path)");
+  expect_error(dir_ + "/ttyNOPE", "no such device");
   // A dangling symlink (a udev name whose adapter is unplugged) is missing too.
   std::filesystem::create_symlink(dir_ + "/gone", dir_ + "/ttyFC");
   expect_error(dir_ + "/ttyFC", "no such device");
