@@ -27,6 +27,20 @@ double Terrain::surface_down_m(double north_m, double east_m) const {
   return d;
 }
 
+double Terrain::support_down_m(double north_m, double east_m, double point_down_m) const {
+  double d = ground_down_m;
+  for (const TerrainBox& b : boxes) {
+    if (point_down_m > b.top_down_m + kBoxCaptureDepthM || b.top_down_m >= d) continue;
+    const double dn = north_m - b.center_ne_m.x();
+    const double de = east_m - b.center_ne_m.y();
+    const double c = std::cos(b.yaw_rad), s = std::sin(b.yaw_rad);
+    const double x = c * dn + s * de;
+    const double y = -s * dn + c * de;
+    if (std::abs(x) <= b.length_m / 2 && std::abs(y) <= b.width_m / 2) d = b.top_down_m;
+  }
+  return d;
+}
+
 ContactResult ground_contact(const RigidBodyState& s, const ContactSpec& spec,
                              const Terrain& terrain) {
   ContactResult out;
@@ -34,7 +48,7 @@ ContactResult ground_contact(const RigidBodyState& s, const ContactSpec& spec,
   for (const Eigen::Vector3d& foot : spec.feet_body_m) {
     const Eigen::Vector3d arm_ned = r_nb * foot;
     const Eigen::Vector3d p = s.pos_ned_m + arm_ned;
-    const double surface = terrain.surface_down_m(p.x(), p.y());
+    const double surface = terrain.support_down_m(p.x(), p.y(), p.z());
     const double depth = p.z() - surface;
     if (depth <= 0) continue;
     const Eigen::Vector3d v = s.vel_ned_mps + r_nb * s.rate_body_rps.cross(foot);

@@ -221,7 +221,7 @@ TEST(HilMissions, BeamOneUavLoads) {
     const Location& l = c.locations[static_cast<std::size_t>(i)];
     EXPECT_NEAR(l.approx_pos_ned_m[0], 2.0F + span_m * static_cast<float>(i + 1) / 4.0F, 1e-3F);
     EXPECT_FLOAT_EQ(l.approx_pos_ned_m[1], 0.0F);
-    EXPECT_EQ(l.tag_ids.size(), 4U);
+    EXPECT_EQ(l.tag_ids.size(), 5U);  // four corner tags and the centre one
     EXPECT_EQ(l.tag_ids[0], 10 * (i + 1));
   }
 }

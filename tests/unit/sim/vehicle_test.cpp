@@ -125,5 +125,35 @@ TEST(Vehicle, DropSettlesOnRaisedBeam) {
   EXPECT_LT(max_up_speed, 1.2);  // some rebound, no launch (impact ≈ 2.4 m/s)
 }
 
+// A vehicle beside the beam, its feet below the beam's top: the beam does
+// not hold it up (before, every foot over the beam's footprint was put on the
+// top with a metre of penetration and the vehicle was thrown up at 10-30 m/s).
+// Its feet just on the top are held.
+TEST(Vehicle, FeetBesideARaisedBeamAreNotPutOnItsTop) {
+  const Airframe a = preset_qav210();
+  Terrain t;
+  t.boxes.push_back({Eigen::Vector2d(0, 0), 0.0, 10.0, 0.305, -3.0});
+  // The CG 0.1 m east of the beam's edge, 1 m below its top: two feet reach
+  // over the footprint (feet at +-0.07 m).
+  RigidBodyState s;
+  s.pos_ned_m = {0.0, 0.305 / 2 + 0.03, -2.0};
+  const ContactResult beside = ground_contact(s, a.contact, t);
+  EXPECT_EQ(beside.feet_in_contact, 0);
+  EXPECT_EQ(t.support_down_m(0.0, 0.1, -2.0), 0.0);          // the ground below
+  EXPECT_EQ(t.support_down_m(0.0, 0.1, -3.0 + 0.04), -3.0);  // on the top
+  Vehicle v(a, t, s);
+  double max_up_speed = 0;
+  for (int i = 0; i < 1000; ++i) {  // 0.5 s: falls 1.2 m past the beam's side
+    v.step(0.0005, all(a, 0.0), Eigen::Vector3d::Zero());
+    max_up_speed = std::max(max_up_speed, -v.state().vel_ned_mps.z());
+  }
+  EXPECT_LT(max_up_speed, 0.01);  // never launched
+  EXPECT_GT(v.state().pos_ned_m.z(), -1.0);
+  // Resting on the top is unchanged (the capture depth is far above the
+  // gear's compression).
+  const ContactResult on_top = ground_contact(Vehicle::resting(a, t, 0, 0, 0), a.contact, t);
+  EXPECT_EQ(on_top.feet_in_contact, 4);
+}
+
 }  // namespace
 }  // namespace perch::sim

@@ -68,7 +68,8 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
 
   fc::ParamStore params;
   params.add(fc.param_source());
-  fc::PrecLandHost precland(cfg.airframe.camera_pos_body_m, sim::footprint_depth_m(cfg.airframe.contact));
+  fc::PrecLandHost precland(cfg.airframe.camera_pos_body_m,
+                            sim::footprint_depth_m(cfg.airframe.contact));
   params.add(precland.param_source());
   apply_scenario_params(s, params);  // checked when the scenario was loaded
   fc::EndpointConfig ecfg;
@@ -200,7 +201,10 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
   }
   const auto& tb = sim.truth().body;
   r.sim_time_s = sim.time_us() * 1e-6;
-  r.landed = !fc.status().armed && seq.done() && sim.truth().feet_in_contact >= 3;
+  // Landed: disarmed at rest on its feet, upright (a frame on its back can
+  // touch with three feet too; the crash check disarms it).
+  const bool upright = tb.q_ned_body.toRotationMatrix()(2, 2) > std::cos(30.0 * M_PI / 180.0);
+  r.landed = !fc.status().armed && seq.done() && sim.truth().feet_in_contact >= 3 && upright;
   r.time_to_land_s = seq.time_to_land_s();
   r.precision = seq.precision_at_touchdown();
   r.hold_offset_m = seq.hold_offset_at_land_m();

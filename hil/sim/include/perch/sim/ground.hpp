@@ -34,6 +34,16 @@ struct Terrain {
 
   /// Down coordinate of the highest surface under (north, east).
   double surface_down_m(double north_m, double east_m) const;
+  /// The surface that supports a point at `point_down_m`: the highest one
+  /// under (north, east) that the point is not more than
+  /// kBoxCaptureDepthM below. A foot that reaches a box's footprint from
+  /// the side, below its top, is beside the box, not on it (the box's
+  /// sides are not modelled as walls); without this it was put on the top
+  /// with metres of penetration and thrown up at 10–30 m/s.
+  double support_down_m(double north_m, double east_m, double point_down_m) const;
+  /// Deepest a foot can be below a top face and still be on it: far more
+  /// than any landing compresses the gear (≈ 1 cm at 1 m/s on the X8).
+  static constexpr double kBoxCaptureDepthM = 0.05;
 };
 
 struct ContactSpec {
