@@ -81,4 +81,19 @@ inline render::Scene pad_scene(const companion::PadLayout& pad, uint64_t ground_
   return scene;
 }
 
+// The default calibration, pad and camera mount with a renderer for them,
+// loaded once per test program.
+struct DefaultPad {
+  companion::Calibration calib =
+      *companion::load_calibration(companion::default_calibration_path());
+  companion::PadLayout pad = *companion::load_pad(companion::default_pad_path());
+  companion::CameraMount mount = companion::default_mount();
+  render::Renderer renderer{calib};
+};
+
+inline DefaultPad& default_pad() {
+  static DefaultPad f;
+  return f;
+}
+
 }  // namespace perch::testing

@@ -11,16 +11,8 @@
 namespace perch::companion {
 namespace {
 
-struct Fixture {
-  Calibration calib = *load_calibration(default_calibration_path());
-  PadLayout pad = *load_pad(default_pad_path());
-  CameraMount mount = default_mount();
-  render::Renderer renderer{calib};
-};
-
-Fixture& fx() {
-  static Fixture f;
-  return f;
+testing::DefaultPad& fx() {
+  return testing::default_pad();
 }
 
 Pipeline make_pipeline(PipelineConfig config = {}) {
