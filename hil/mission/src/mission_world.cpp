@@ -40,7 +40,8 @@ WorldVehicle::WorldVehicle(const WorldVehicleSpec& spec, const sim::SimConfig& s
                            const fc::FcParams& fc_params)
     : spec_(spec),
       loop_(sim_cfg, fc_params),
-      precland_(sim_cfg.airframe.camera_pos_body_m, sim::footprint_depth_m(sim_cfg.airframe.contact)),
+      precland_(sim_cfg.airframe.camera_pos_body_m,
+                sim::footprint_depth_m(sim_cfg.airframe.contact)),
       endpoint_(loop_.fc(), params_, [&] {
         fc::EndpointConfig e;
         e.mav_type = sim_cfg.airframe.rotors.size() == 8 ? 14 : 2;

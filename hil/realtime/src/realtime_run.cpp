@@ -65,7 +65,8 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
 
   fc::ParamStore params;
   params.add(fc.param_source());
-  fc::PrecLandHost precland(cfg.airframe.camera_pos_body_m, sim::footprint_depth_m(cfg.airframe.contact));
+  fc::PrecLandHost precland(cfg.airframe.camera_pos_body_m,
+                            sim::footprint_depth_m(cfg.airframe.contact));
   params.add(precland.param_source());
   if (const auto errors = apply_scenario_params(s, params); !errors.empty())
     return make_error(errors.front().to_string());

@@ -78,7 +78,7 @@ TEST(ScenarioParams, AreSetBeforeTheRunAndBadOnesNameFileLineAndKey) {
   store.add(fc.param_source());
   store.add(host.param_source());
   EXPECT_TRUE(apply_scenario_params(s, store).empty());
-  EXPECT_NEAR(store.get(*store.find("PLND_SLOW_ALT")), 1.0, 1e-6);  // default 2
+  EXPECT_NEAR(store.get(*store.find("PLND_SLOW_ALT")), 1.0, 1e-6);   // default 2
   EXPECT_NEAR(store.get(*store.find("PLND_FINAL_SPD")), 0.2, 1e-6);  // not set: the default
 }
 
