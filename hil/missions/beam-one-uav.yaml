@@ -13,13 +13,17 @@ home_ned_m: [0.0, 0.0, 0.0]
 search_height_m: 5.0          # above home: 2.0 m above the beam
 approach_height_m: 1.0        # hover above the pad before aligning and landing
 speeds: {transit_mps: 1.0, search_mps: 0.4, approach_mps: 0.25}
-# GPS-grade navigation (1 m bias, 1-sigma; the HIL world's conditions): a pad
-# may lie 2 m from where the vehicle believes it is, so the square covers
-# +-1.5 m plus the camera footprint (2.3 m x 1.7 m at 2 m).
+# GPS-grade navigation (1 m bias, 1-sigma per axis; the HIL world's
+# conditions): the pad lies farther than r from where the vehicle believes
+# with probability exp(-r^2/2): 7 % beyond 2.3 m (the old +-1.5 m square plus
+# the footprint; beam-two-uav seed 1 run 15 missed every location at 2.5 m),
+# 0.4 % beyond 3.4 m, which the +-2.5 m square plus the footprint covers. The
+# camera sees 2.3 m x 1.7 m at 2 m, so 1 m lanes still overlap; about 60 s
+# at 0.4 m/s.
 search:
   pattern: expanding_square   # around the approximate position
-  half_width_m: 1.5
-  lane_spacing_m: 0.6         # under the camera footprint at 2 m
+  half_width_m: 2.5
+  lane_spacing_m: 1.0         # under the camera footprint at 2 m
 detections_to_confirm: 3
 setpoint_period_s: 0.1
 time_limits_s:
