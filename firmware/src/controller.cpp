@@ -43,25 +43,23 @@ void SetpointController::update_transitions(const NavSample& nav, const Estimate
   }
   has_previous_time_ = true;
   previous_time_us_ = nav.time_us;
+  // Tracking on a valid estimate, no transition, but a changed (or no) time
+  // step: the fast path's own code with these constants.
+  if (est.valid &&
+      lost_.still_tracking(nav.time_us, health.initialised, health.last_fusion_us, cfg_.lost)) {
+    if (k->step) {
+      track<true>(nav, est, *k, out);
+    } else {
+      track<false>(nav, est, *k, out);
+    }
+    return;
+  }
+
   const Vec2f vehicle_ne{nav.pos_ned_m.x, nav.pos_ned_m.y};
   // The pad's offset from the footprint (see the header); the estimate's own
   // offset is from the CG.
   const Vec2f error_ne_m = footprint_error_ne_m(est.pos_rel_ne_m, nav.q_body_to_ned, cfg_.foot_z_m);
   Setpoints& sp = *out;
-
-  // Tracking on a valid estimate, no transition, but a changed time step.
-  if (est.valid &&
-      lost_.still_tracking(nav.time_us, health.initialised, health.last_fusion_us, cfg_.lost)) {
-    sp = Setpoints{};
-    sp.state = TargetState::kTracking;
-    sp.retries = lost_.retries();
-    sp.active = true;
-    hold_ne_m_ = vehicle_ne + error_ne_m;
-    has_hold_ = true;
-    sp.pos_ne_m = hold_ne_m_;
-    steer(error_ne_m, *k, est, true, &sp);
-    return;
-  }
 
   const TargetState before = lost_.state();
   LostPolicyInput in;

@@ -67,7 +67,7 @@ class SetpointController {
         est.valid &&
         lost_.still_tracking(nav.time_us, health.initialised, health.last_fusion_us, cfg_.lost)) {
       previous_time_us_ = nav.time_us;
-      track(nav, est, out);
+      track<true>(nav, est, step_, out);
       return;
     }
     update_transitions(nav, est, health, out);
@@ -82,7 +82,9 @@ class SetpointController {
  private:
   void update_transitions(const NavSample& nav, const Estimate& est, const EstimatorHealth& health,
                           Setpoints* out);
-  void track(const NavSample& nav, const Estimate& est, Setpoints* sp);
+  // kStep must equal k.step (the 400 Hz tick always has a step).
+  template <bool kStep>
+  void track(const NavSample& nav, const Estimate& est, const PidStep& k, Setpoints* sp);
   template <bool kStep>
   void steer(const Vec2f& error_ne_m, const PidStep& k, const Estimate& est, bool descend,
              Setpoints* sp);
@@ -153,7 +155,10 @@ inline void SetpointController::steer(const Vec2f& error_ne_m, const PidStep& k,
 }
 
 // Tracking on a valid estimate, no transition: steer on the estimated offset.
-inline void SetpointController::track(const NavSample& nav, const Estimate& est, Setpoints* sp) {
+// Writes every field of *sp.
+template <bool kStep>
+inline void SetpointController::track(const NavSample& nav, const Estimate& est, const PidStep& k,
+                                      Setpoints* sp) {
   const Vec2f error_ne_m = footprint_error_ne_m(est.pos_rel_ne_m, nav.q_body_to_ned, cfg_.foot_z_m);
   hold_ne_m_ = Vec2f{nav.pos_ned_m.x, nav.pos_ned_m.y} + error_ne_m;
   has_hold_ = true;
@@ -161,7 +166,7 @@ inline void SetpointController::track(const NavSample& nav, const Estimate& est,
   sp->retries = lost_.retries();
   sp->active = true;
   sp->pos_ne_m = hold_ne_m_;
-  steer<true>(error_ne_m, step_, est, true, sp);
+  steer<kStep>(error_ne_m, k, est, true, sp);
 }
 
 }  // namespace perch::fw
