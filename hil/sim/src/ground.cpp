@@ -13,17 +13,19 @@ double footprint_depth_m(const ContactSpec& spec) {
   return sum_m / static_cast<double>(spec.feet_body_m.size());
 }
 
+bool TerrainBox::covers(double north_m, double east_m) const {
+  const double dn = north_m - center_ne_m.x();
+  const double de = east_m - center_ne_m.y();
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  const double x = c * dn + s * de;
+  const double y = -s * dn + c * de;
+  return std::abs(x) <= length_m / 2 && std::abs(y) <= width_m / 2;
+}
+
 double Terrain::surface_down_m(double north_m, double east_m) const {
   double d = ground_down_m;
-  for (const TerrainBox& b : boxes) {
-    const double dn = north_m - b.center_ne_m.x();
-    const double de = east_m - b.center_ne_m.y();
-    const double c = std::cos(b.yaw_rad), s = std::sin(b.yaw_rad);
-    const double x = c * dn + s * de;
-    const double y = -s * dn + c * de;
-    if (std::abs(x) <= b.length_m / 2 && std::abs(y) <= b.width_m / 2)
-      d = std::min(d, b.top_down_m);
-  }
+  for (const TerrainBox& b : boxes)
+    if (b.covers(north_m, east_m)) d = std::min(d, b.top_down_m);
   return d;
 }
 
@@ -31,12 +33,7 @@ double Terrain::support_down_m(double north_m, double east_m, double point_down_
   double d = ground_down_m;
   for (const TerrainBox& b : boxes) {
     if (point_down_m > b.top_down_m + kBoxCaptureDepthM || b.top_down_m >= d) continue;
-    const double dn = north_m - b.center_ne_m.x();
-    const double de = east_m - b.center_ne_m.y();
-    const double c = std::cos(b.yaw_rad), s = std::sin(b.yaw_rad);
-    const double x = c * dn + s * de;
-    const double y = -s * dn + c * de;
-    if (std::abs(x) <= b.length_m / 2 && std::abs(y) <= b.width_m / 2) d = b.top_down_m;
+    if (b.covers(north_m, east_m)) d = b.top_down_m;
   }
   return d;
 }

@@ -26,6 +26,9 @@ struct TerrainBox {
   double length_m = 1.0;  // along box x
   double width_m = 1.0;   // along box y
   double top_down_m = 0.0;
+
+  /// Whether (north, east) lies over the box's top face.
+  bool covers(double north_m, double east_m) const;
 };
 
 struct Terrain {
