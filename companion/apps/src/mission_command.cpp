@@ -9,6 +9,8 @@
 //           "measurement done"
 //   stderr  console: transitions, registrations, status every 5 s, summary
 //   --log   the JSON-lines mission log (appended to with --resume)
+//   --frame-log  optional: every processed frame's solve, one JSON line each
+//           (MissionCompanion::set_frame_log), for diagnosing a landing
 #include <poll.h>
 #include <unistd.h>
 
@@ -72,6 +74,7 @@ struct Options {
   std::string fleet;
   std::string vehicle;
   std::string log_path;
+  std::string frame_log_path;  // empty: none
   bool resume = false;
   int64_t camera_offset_us = 0;
 };
@@ -89,6 +92,7 @@ Expected<Options> read_options(const cli::Args& a) {
   o.fleet = a.get("fleet");
   o.vehicle = a.get("vehicle");
   o.log_path = a.get("log");
+  if (a.has("frame-log")) o.frame_log_path = a.get("frame-log");
   o.resume = a.has("resume");
   auto baud = a.number("baud", 921600);
   if (!baud) return make_error(baud.error());
@@ -125,8 +129,8 @@ std::string status_line(const MissionCompanionHealth& h, const CaptureStats& cam
 
 int mission_command(int argc, char** argv) {
   auto values = kVisionValues;
-  values.insert(
-      {"serial", "baud", "camera", "frames-socket", "fleet", "vehicle", "log", "camera-offset-us"});
+  values.insert({"serial", "baud", "camera", "frames-socket", "fleet", "vehicle", "log",
+                 "frame-log", "camera-offset-us"});
   values.erase("pad");  // each location names its own pad
   auto flags = kVisionFlags;
   flags.insert("resume");
@@ -199,12 +203,21 @@ int mission_command(int argc, char** argv) {
     log(opt->log_path + ": cannot open the mission log for writing");
     return 2;
   }
+  std::ofstream frame_log;  // outlives the companion that writes it
+  if (!opt->frame_log_path.empty()) {
+    frame_log.open(opt->frame_log_path, opt->resume ? std::ios::app : std::ios::trunc);
+    if (!frame_log) {
+      log(opt->frame_log_path + ": cannot open the frame log for writing");
+      return 2;
+    }
+  }
   auto created = MissionCompanion::create(std::move(config.value()), jsonl, &std::cerr, *first);
   if (!created) {
     log(created.error());
     return 2;
   }
   MissionCompanion& companion = created.value();
+  if (frame_log.is_open()) companion.set_frame_log(&frame_log);
   StdinLines stdin_lines;
   int64_t next_status_us = monotonic_us() + 5'000'000;
   auto send = [&](const std::vector<uint8_t>& bytes) { serial->write(bytes); };

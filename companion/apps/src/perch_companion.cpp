@@ -3,7 +3,7 @@
 //   perch-companion detect --calib C --pad P (--images DIR | --video F | --camera DEV)
 //   perch-companion run --serial DEV [--baud B] --camera SRC --calib C --pad P
 //   perch-companion mission --serial DEV (--camera SRC | --frames-socket PATH) --calib C
-//                           --fleet F --vehicle NAME --log FILE [--resume]
+//                           --fleet F --vehicle NAME --log FILE [--frame-log FILE] [--resume]
 //
 // Common options: --mount M, --scale-calib, --decimate D, --sigma S,
 // --threads N, --no-track. See companion/apps/README.md.
@@ -56,12 +56,13 @@ int main(int argc, char** argv) {
   if (cmd == "detect") return perch::companion::detect_command(argc, argv);
   if (cmd == "run") return perch::companion::run_command(argc, argv);
   if (cmd == "mission") return perch::companion::mission_command(argc, argv);
-  std::cerr << "usage: perch-companion detect --calib C --pad P (--images DIR | --video F | "
-               "--camera DEV) [options]\n"
-               "       perch-companion run --serial DEV [--baud 921600] --camera SRC --calib C "
-               "--pad P [options]\n"
-               "       perch-companion mission --serial DEV [--baud 921600] (--camera SRC | "
-               "--frames-socket PATH) --calib C --fleet F --vehicle NAME --log FILE [--resume] "
-               "[options]\n";
+  std::cerr
+      << "usage: perch-companion detect --calib C --pad P (--images DIR | --video F | "
+         "--camera DEV) [options]\n"
+         "       perch-companion run --serial DEV [--baud 921600] --camera SRC --calib C "
+         "--pad P [options]\n"
+         "       perch-companion mission --serial DEV [--baud 921600] (--camera SRC | "
+         "--frames-socket PATH) --calib C --fleet F --vehicle NAME --log FILE [--frame-log FILE] "
+         "[--resume] [options]\n";
   return 2;
 }

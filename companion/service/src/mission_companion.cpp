@@ -1,7 +1,10 @@
 #include "perch/companion/mission_companion.hpp"
 
+#include <cinttypes>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <ostream>
 
 namespace perch::companion {
 
@@ -28,6 +31,29 @@ Eigen::Isometry3d isometry(const PadPose& pose) {
   t.linear() = pose.rotation_camera_from_pad;
   t.translation() = pose.landing_point_camera_m;
   return t;
+}
+
+// One frame-log line (see set_frame_log).
+void write_frame_line(std::ostream& out, int64_t capture_us, mission::State state, int loc,
+                      const FrameResult& r, const std::optional<NavState>& nav,
+                      const std::optional<Eigen::Vector3d>& pad_ned) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                R"({"t_us":%)" PRId64 R"(,"state":"%s","loc":%d,"status":"%s","tags":[)",
+                capture_us, mission::to_string(state), loc, to_string(r.status));
+  out << buf;
+  for (std::size_t i = 0; i < r.estimate.tag_ids.size(); ++i)
+    out << (i ? "," : "") << r.estimate.tag_ids[i];
+  std::snprintf(buf, sizeof buf, R"(],"rms_px":%.3f,"alt_rms_px":%.3f,"choice":"%s")",
+                r.estimate.rms_px, r.estimate.alternative_rms_px, to_string(r.estimate.choice));
+  out << buf;
+  auto vec = [&](const char* key, const Eigen::Vector3d& v) {
+    std::snprintf(buf, sizeof buf, R"(,"%s":[%.4f,%.4f,%.4f])", key, v.x(), v.y(), v.z());
+    out << buf;
+  };
+  if (pad_ned) vec("pad_ned_m", *pad_ned);
+  if (nav) vec("vehicle_ned_m", nav->pos_ned_m);
+  out << "}\n";
 }
 
 }  // namespace
@@ -65,6 +91,7 @@ struct MissionCompanion::Impl {
   int stream_location = -1;
   std::vector<SensorRegistration> registrations;
   MissionCompanionHealth counts;
+  std::ostream* frame_log = nullptr;
 };
 
 Expected<MissionCompanion> MissionCompanion::create(MissionCompanionConfig config,
@@ -111,6 +138,10 @@ void MissionCompanion::on_fc_bytes(const uint8_t* data, std::size_t n, int64_t n
   impl_->rx.insert(impl_->rx.end(), data, data + n);
 }
 
+void MissionCompanion::set_frame_log(std::ostream* out) {
+  impl_->frame_log = out;
+}
+
 bool MissionCompanion::wants_frame(int64_t /*now_us*/) const {
   return vision_active(impl_->session.mission().state());
 }
@@ -141,7 +172,10 @@ std::vector<uint8_t> MissionCompanion::on_frame(const cv::Mat& gray, int64_t cap
   Pipeline& pipeline = m.pipelines[static_cast<std::size_t>(loc)];
   ++m.counts.frames_processed;
   const FrameResult r = pipeline.process(gray, capture_us, attitude);
-  if (!r.ok()) return {};
+  if (!r.ok()) {
+    if (m.frame_log) write_frame_line(*m.frame_log, capture_us, mission.state(), loc, r, nav, {});
+    return {};
+  }
 
   std::vector<uint8_t> out;
   if (m.streaming && m.stream_location == loc) {
@@ -161,11 +195,14 @@ std::vector<uint8_t> MissionCompanion::on_frame(const cv::Mat& gray, int64_t cap
   }
   if (!nav) {
     ++m.counts.poses_without_nav;
+    if (m.frame_log) write_frame_line(*m.frame_log, capture_us, mission.state(), loc, r, nav, {});
     return out;
   }
   const Eigen::Matrix3d world_from_body = nav->world_from_body.toRotationMatrix();
   const Eigen::Vector3d pad_ned =
       nav->pos_ned_m + world_from_body * (m.config.mount.lever_arm_body_m + r.landing_point_body_m);
+  if (m.frame_log)
+    write_frame_line(*m.frame_log, capture_us, mission.state(), loc, r, nav, pad_ned);
   const Eigen::Matrix3d world_from_pad = world_from_body * r.pad_in_body.toRotationMatrix();
   mission::PadObservation o;
   o.capture_time_us = static_cast<std::uint64_t>(std::max<int64_t>(capture_us, 0));

@@ -51,7 +51,7 @@ struct Slot {
   uint64_t next_capture_us = 0;
   uint64_t frame_index = 0;
   std::string log_path;
-  std::ofstream jsonl, console_file;
+  std::ofstream jsonl, console_file, frames_file;
   std::ostream* console = nullptr;
   std::optional<uint64_t> kill_us, restart_due_us;
   size_t registrations_seen = 0;
@@ -117,6 +117,7 @@ companion::Status start_companion(Slot& s, int first_location) {
   auto c = companion::MissionCompanion::create(s.config, s.jsonl, s.console, first_location);
   if (!c) return companion::make_error(s.name + ": companion: " + c.error());
   s.companion.emplace(std::move(c).value());
+  if (s.frames_file.is_open()) s.companion->set_frame_log(&s.frames_file);
   return companion::ok_status();
 }
 
@@ -197,6 +198,11 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
     } else {
       s->console_file.open(opt.out_dir + "/" + s->name + ".console.txt");
       s->console = &s->console_file;
+    }
+    if (opt.frame_log) {
+      const std::string path = opt.out_dir + "/" + s->name + ".frames.jsonl";
+      s->frames_file.open(path);
+      if (!s->frames_file) return companion::make_error(path + ": cannot write the frame log");
     }
     s->outcome.name = s->name;
     for (const mission::Location& l : s->config.vehicle.config.locations) {

@@ -2,16 +2,16 @@
 // HIL, in lockstep (default) with the companion's own core in-process, or in
 // real time over a pty with the real perch-companion (--realtime).
 //
-//   perch-hil mission --mission FILE [--world FILE] [--runs N] [--seed S]
+//   perch-hil mission --mission FILE [--world FILE] [--runs N] [--first-run K] [--seed S]
 //       [--jobs J] [--out DIR] [--sim-limit-s T] [--wall-limit-s T]
 //       [--restart VEHICLE[@EVENT]:AT_S[:DOWN_S]] [--supersample K] [--no-plots]
-//       [--realtime]
+//       [--frame-log] [--realtime]
 //   perch-hil mission --mission FILE --report DIR [--report DIR...] [--out DIR]
 //       (summary, table and plots from the run_*/truth.json of earlier runs,
 //       e.g. of a campaign stopped early or split over several processes)
 //
 // Writes DIR/run_NNN/{VEHICLE.jsonl, VEHICLE.console.txt, trajectory.csv,
-// truth.json, modal_positions.jsonl}, DIR/summary.json, the table on
+// truth.json, modal_positions.jsonl[, VEHICLE.frames.jsonl]}, DIR/summary.json, the table on
 // stdout, a progress bar on stderr and the PNG plots. Exit 0 when every run
 // passes (README.md), 1 otherwise, 2 on bad arguments or files.
 #include <unistd.h>
@@ -41,13 +41,16 @@ int usage(const char* why) {
   if (why) std::fprintf(stderr, "perch-hil-mission: %s\n", why);
   std::fprintf(
       why ? stderr : stdout,
-      "usage: perch-hil mission --mission FILE [--world FILE] [--runs N] [--seed S]\n"
-      "           [--jobs J] [--out DIR] [--sim-limit-s T] [--wall-limit-s T]\n"
+      "usage: perch-hil mission --mission FILE [--world FILE] [--runs N] [--first-run K]\n"
+      "           [--seed S] [--jobs J] [--out DIR] [--sim-limit-s T] [--wall-limit-s T]\n"
       "           [--restart VEHICLE[@EVENT]:AT_S[:DOWN_S]] [--supersample K] [--no-plots]\n"
+      "           [--frame-log]  every frame's solve in run_NNN/VEHICLE.frames.jsonl\n"
       "           [--realtime]   one vehicle, real perch-companion over a pty\n"
       "       perch-hil mission --mission FILE --report DIR [--report DIR...] [--out DIR]\n"
       "           the table, summary.json and plots of runs already flown\n"
-      "  --world defaults to beam-world.yaml beside the mission file.\n");
+      "  --world defaults to beam-world.yaml beside the mission file.\n"
+      "  --first-run K flies runs K..K+N-1 of the seed (run_K..., the same vehicles as a\n"
+      "  campaign of K+N runs), e.g. to fly one run of a campaign again with its logs.\n");
   return why ? 2 : 0;
 }
 
@@ -131,7 +134,7 @@ perch::companion::Status read_runs(const std::vector<std::string>& dirs, const f
 
 int main(int argc, char** argv) {
   std::string mission_file, world_file, out_dir = "/tmp/perch-mission";
-  unsigned runs = 1, jobs = 1;
+  unsigned runs = 1, jobs = 1, first_run = 0;
   double seed = 1;
   bool plots = true;
   bool realtime = false;
@@ -163,6 +166,8 @@ int main(int argc, char** argv) {
       world_file = value();
     } else if (a == "--runs") {
       runs = static_cast<unsigned>(number(1, 100000));
+    } else if (a == "--first-run") {
+      first_run = static_cast<unsigned>(number(0, 100000));
     } else if (a == "--seed") {
       seed = number(0, 1e15);
     } else if (a == "--jobs") {
@@ -179,6 +184,8 @@ int main(int argc, char** argv) {
       report_dirs.push_back(value());
     } else if (a == "--realtime") {
       realtime = true;
+    } else if (a == "--frame-log") {
+      base.frame_log = true;
     } else if (a == "--no-plots") {
       plots = false;
     } else if (a == "--restart") {
@@ -255,18 +262,18 @@ int main(int argc, char** argv) {
   auto worker = [&] {
     for (unsigned i = next++; i < runs; i = next++) {
       char dir[32];
-      std::snprintf(dir, sizeof dir, "run_%03u", i);
+      std::snprintf(dir, sizeof dir, "run_%03u", first_run + i);
       const fs::path run_dir = fs::path(out_dir) / dir;
       fs::create_directories(run_dir, ec);
       MissionRunOptions opt = base;
       opt.fleet_file = mission_file;
       opt.out_dir = run_dir.string();
-      opt.run = i;
+      opt.run = first_run + i;
       opt.seed = static_cast<uint64_t>(seed);
       opt.progress = [&, i](const MissionRunOptions::Progress& p) {
         std::lock_guard<std::mutex> lock(io);
         char head[48];
-        std::snprintf(head, sizeof head, "run %u %6.1f s", i, p.sim_s);
+        std::snprintf(head, sizeof head, "run %u %6.1f s", first_run + i, p.sim_s);
         last_state = head;
         for (const std::string& s : p.states)
           last_state += " " + s;

@@ -207,6 +207,39 @@ TEST(HilMissionRealtime, OneShortMissionOverThePty) {
   EXPECT_GT(r->frames_rendered, 100u);
 }
 
+// One run of a campaign flown again on its own: --first-run K gives run K's
+// vehicles and seed (seed * 1000003 + K) and its folder; --frame-log writes
+// every processed frame's solve beside the mission log.
+TEST(HilMissionCommand, FirstRunFliesThatRunWithItsFrameLog) {
+  const char* bin = std::getenv("PERCH_BIN_DIR");
+  ASSERT_NE(bin, nullptr);
+  const fs::path out = scratch("first-run");
+  const std::string cmd =
+      std::string(bin) + "/perch-hil mission --mission " + data("test-rt.yaml") + " --world " +
+      data("test-world.yaml") + " --runs 1 --first-run 2 --seed 3 --frame-log --no-plots --out " +
+      out.string() + " > " + (out / "stdout.txt").string() + " 2> " + (out / "stderr.txt").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  ASSERT_FALSE(fs::exists(out / "run_000"));
+  std::ifstream truth(out / "run_002" / "truth.json");
+  const auto j = nlohmann::json::parse(truth, nullptr, false);
+  ASSERT_TRUE(j.is_object());
+  EXPECT_EQ(j.value("run", 0u), 2u);
+  EXPECT_EQ(j.value("seed", std::uint64_t{0}), 3u * 1000003u + 2u);
+  long frames = 0, solved = 0;
+  for (const auto& e : fs::directory_iterator(out / "run_002")) {
+    const std::string name = e.path().filename().string();
+    if (name.size() < 13 || name.compare(name.size() - 13, 13, ".frames.jsonl") != 0) continue;
+    std::ifstream in(e.path());
+    for (std::string line; std::getline(in, line); ++frames) {
+      const auto f = nlohmann::json::parse(line, nullptr, false);
+      ASSERT_TRUE(f.is_object()) << e.path() << ": " << line;
+      if (f.contains("pad_ned_m")) ++solved;
+    }
+  }
+  EXPECT_GT(frames, 50);
+  EXPECT_GT(solved, 20);
+}
+
 TEST(HilMissionWorld, FileErrorsNameFileLineAndKey) {
   const auto w = parse_world(
       "name: x\nconditions: nowhere.yaml\nstructure: {origin_ned_m: [0, 0], length_m: -1, "

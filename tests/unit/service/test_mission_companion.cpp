@@ -55,6 +55,8 @@ TEST(MissionCompanion, FliesALandingMissionWithRealVision) {
   auto c = MissionCompanion::create(setup.config(), jsonl, nullptr);
   ASSERT_TRUE(c.ok()) << c.error();
   MissionCompanion& mc = c.value();
+  std::ostringstream frame_log;
+  mc.set_frame_log(&frame_log);
   FcWorld world(setup.config().calib, setup.config().mount, setup.scene());
 
   // Until touchdown.
@@ -103,6 +105,31 @@ TEST(MissionCompanion, FliesALandingMissionWithRealVision) {
   EXPECT_TRUE(mc.on_frame(world.render(), world.now_us(), world.now_us()).empty());
   EXPECT_EQ(mc.health(world.now_us()).frames_idle, h.frames_idle + 1);
   EXPECT_EQ(mc.health(world.now_us()).frames_processed, processed);
+
+  // The frame log: one JSON line per processed frame; the solved ones carry
+  // the pad in NED (the pose the mission got) and the ids that made it.
+  std::istringstream lines(frame_log.str());
+  std::string line;
+  long logged = 0, solved = 0;
+  nlohmann::json last_solved;
+  while (std::getline(lines, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    ASSERT_FALSE(j.is_discarded()) << line;
+    ++logged;
+    ASSERT_TRUE(j.contains("status") && j.contains("state") && j.contains("t_us")) << line;
+    if (j.contains("pad_ned_m")) {
+      ++solved;
+      EXPECT_EQ(j.at("status"), "ok") << line;
+      EXPECT_FALSE(j.at("tags").empty()) << line;
+      last_solved = j;
+    }
+  }
+  EXPECT_EQ(logged, processed);
+  EXPECT_EQ(solved, h.poses);
+  ASSERT_FALSE(last_solved.is_null());
+  EXPECT_NEAR(last_solved.at("pad_ned_m")[0].get<double>(), setup.pad_ned_m.x(), 0.03);
+  EXPECT_NEAR(last_solved.at("pad_ned_m")[1].get<double>(), setup.pad_ned_m.y(), 0.03);
+  mc.set_frame_log(nullptr);
 
   ASSERT_TRUE(world.run(mc, 120.0));
   EXPECT_EQ(mc.mission().state(), mission::State::kDone);

@@ -86,6 +86,14 @@ class MissionCompanion {
   void on_event(const std::string& event);
   // This vehicle's milestones since the last call, prefixed with its name.
   std::vector<std::string> take_events();
+  // One JSON line per frame through a pipeline, to `out` (null: none):
+  //   {"t_us":capture,"state":"PRECISION_LAND","loc":2,"status":"ok",
+  //    "tags":[31,34],"rms_px":..,"alt_rms_px":..,"choice":"attitude",
+  //    "pad_ned_m":[n,e,d],"vehicle_ned_m":[n,e,d]}
+  // pad_ned_m and vehicle_ned_m only when solved with position/attitude.
+  // For diagnosis (HIL --frame-log, perch-companion --frame-log); the
+  // stream outlives this object or is unset first.
+  void set_frame_log(std::ostream* out);
   // Operator requests, taken at the next mission step.
   void request_abort();
   void report_measurement_done();
