@@ -10,6 +10,7 @@ add_library(perch_mission
   src/mission.cpp
   src/mission_failsafe.cpp
   src/mission_location.cpp
+  src/mission_start.cpp
   src/mission_log.cpp
   src/mission_yaml.cpp
   src/yaml_reader.cpp
