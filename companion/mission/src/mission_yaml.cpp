@@ -146,12 +146,15 @@ void read_failsafe(YamlReader& r, const YAML::Node& n, Failsafe& f) {
 void read_location(YamlReader& r, const YAML::Node& n, const std::string& p,
                    const std::string& base_dir, Location& l) {
   r.check_keys(n, p,
-               {"name", "pad", "tag_ids", "action", "approx_ned_m", "dwell_s",
+               {"name", "pad", "tag_ids", "action", "approx_ned_m", "yaw_deg", "dwell_s",
                 "wait_for_measurement_done", "wait_for"});
   r.text(n, p, "name", l.name, true);
   choice(r, n, p, "action", l.action,
          {{"land", LocationAction::kLand}, {"register", LocationAction::kRegister}});
   r.vector(n, p, "approx_ned_m", l.approx_pos_ned_m, true);
+  r.number(n, p, "yaw_deg", l.yaw_deg, false, [](float v) {
+    return v >= -360.0F && v <= 360.0F ? "" : "must be in [-360, 360], got " + show(v);
+  });
   r.number(n, p, "dwell_s", l.dwell_s, true, non_negative);
   r.boolean(n, p, "wait_for_measurement_done", l.wait_for_measurement_done);
   r.text(n, p, "wait_for", l.wait_for, false);

@@ -1,5 +1,6 @@
 #include "perch/companion/mission_companion_config.hpp"
 
+#include <cmath>
 #include <variant>
 
 namespace perch::companion {
@@ -16,8 +17,13 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
   return base_dir + "/" + path;
 }
 
+// A landing location's pad in the site frame: its surveyed landing point
+// (approx_ned_m, in the vehicle's frame, plus the vehicle's home) and yaw.
 Eigen::Isometry3d site_from_pad(const mission::VehicleMission& v, const mission::Location& l) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() =
+      Eigen::AngleAxisd(static_cast<double>(l.yaw_deg) * M_PI / 180.0, Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
   for (int i = 0; i < 3; ++i) {
     t.translation()[i] = static_cast<double>(l.approx_pos_ned_m[static_cast<std::size_t>(i)] +
                                              v.home_site_ned_m[static_cast<std::size_t>(i)]);

@@ -69,6 +69,7 @@ TEST_F(MissionYaml, MinimalFileLoadsWithDefaults) {
   EXPECT_EQ(c.locations[1].tag_ids, (std::vector<int>{2, 3}));
   EXPECT_FLOAT_EQ(c.limits.search_s, TimeLimits{}.search_s);
   EXPECT_EQ(c.failsafe.location_failed, LocationFailedAction::kNextLocation);
+  EXPECT_FLOAT_EQ(c.locations[0].yaw_deg, 0.0F);  // pads face north unless surveyed otherwise
 }
 
 struct BadCase {
@@ -157,6 +158,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "name: t\nsearch_height_m: 3\nfailsafe: {battery_reserve_pct: 120}\n"
                 "locations:\n  - {name: A, pad: pad-a.yaml, approx_ned_m: [1, 0, 0], dwell_s: 5}\n",
                 3, "failsafe.battery_reserve_pct", "must be in [0, 100), got 120"},
+        BadCase{
+            "PadYaw",
+            "name: t\nsearch_height_m: 3\nlocations:\n"
+            "  - {name: A, pad: pad-a.yaml, approx_ned_m: [1, 0, 0], yaw_deg: 400, dwell_s: 5}\n",
+            4, "locations[0].yaw_deg", "must be in [-360, 360], got 400"},
         BadCase{"DuplicateName",
                 "name: t\nsearch_height_m: 3\nlocations:\n"
                 "  - {name: A, pad: pad-a.yaml, approx_ned_m: [1, 0, 0], dwell_s: 5}\n"

@@ -1,6 +1,9 @@
 // load_mission_companion_config on the committed two-vehicle beam mission.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "perch/companion/mission_companion_config.hpp"
 #include "world_setup.hpp"
 
@@ -34,6 +37,34 @@ TEST(MissionCompanionConfig, LoadsOneVehicleOfTheFleetWithTheStructure) {
   ASSERT_TRUE(c->axis.has_value());
   EXPECT_NEAR(c->axis->direction.x(), 1.0, 1e-9);  // north, along the beam
   EXPECT_NEAR(c->axis->origin_site_m.x(), 2.456, 1e-5);
+}
+
+// A structure that does not run north: the pads' surveyed yaw is their pose
+// in the structure frame that the registration refers to.
+TEST(MissionCompanionConfig, StructurePadsTakeTheirSurveyedYaw) {
+  const std::string dir = ::testing::TempDir() + "perch_companion_config_yaw";
+  std::filesystem::create_directories(dir);
+  const std::string pads = source_dir() + "/hil/missions/pads/";
+  const std::string file = dir + "/east-beam.yaml";
+  std::ofstream(file) << "name: east-beam\nsearch_height_m: 5\nlocations:\n"
+                         "  - {name: L1, pad: "
+                      << pads
+                      << "beam-l1.yaml, approx_ned_m: [0, 1, -3], yaw_deg: 90, dwell_s: 5}\n"
+                      << "  - {name: L2, pad: " << pads
+                      << "beam-l2.yaml, approx_ned_m: [0, 2, -3], yaw_deg: 90, dwell_s: 5}\n";
+  auto c = load_mission_companion_config(file, "east-beam", small_camera(), default_mount());
+  ASSERT_TRUE(c.ok()) << c.error();
+  ASSERT_EQ(c->structure.size(), 2U);
+  // Pad x (along the beam) is east: R = Rz(90 deg).
+  const Eigen::Matrix3d r = c->structure[1].site_from_pad.linear();
+  EXPECT_NEAR(r(0, 0), 0.0, 1e-6);
+  EXPECT_NEAR(r(1, 0), 1.0, 1e-6);
+  EXPECT_NEAR(r(0, 1), -1.0, 1e-6);
+  EXPECT_NEAR(r(2, 2), 1.0, 1e-6);
+  EXPECT_NEAR(c->structure[1].site_from_pad.translation().y(), 2.0, 1e-6);
+  ASSERT_TRUE(c->axis.has_value());
+  EXPECT_NEAR(c->axis->direction.y(), 1.0, 1e-9);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MissionCompanionConfig, NamesAnUnknownVehicleAndTheKnownOnes) {

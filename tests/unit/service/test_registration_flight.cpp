@@ -16,15 +16,23 @@
 namespace perch::companion::testing {
 namespace {
 
-TEST(MissionCompanion, RegistersALandedVehiclesSensor) {
+constexpr double kDeg = 3.14159265358979 / 180.0;
+
+// The structure (two pads 0.5 m apart along its axis) turned by
+// structure_yaw_rad from north.
+void registers_a_landed_vehicles_sensor(double structure_yaw_rad) {
   const PadLayout l1 = beam_pad(1);
   const PadLayout l2 = beam_pad(2);
+  const Eigen::Matrix3d site_from_structure =
+      Eigen::AngleAxisd(structure_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d l1_site(1.5, 0.0, 0.0);
-  const Eigen::Vector3d l2_site(2.0, 0.0, 0.0);
-  // The landed vehicle sits 1.5 cm north, 1 cm west of L1's landing point,
-  // turned by 8 degrees; its 10 cm top tag is 10 cm above the pad.
-  const Eigen::Vector3d sensor_true(1.515, -0.010, 0.0);
-  const double landed_yaw = 8.0 * 3.14159265358979 / 180.0;
+  const Eigen::Vector3d l2_site = l1_site + site_from_structure * Eigen::Vector3d(0.5, 0.0, 0.0);
+  // The landed vehicle sits 1.5 cm along the axis, 1 cm to its left of L1's
+  // landing point, turned by 8 degrees from it; its 10 cm top tag is 10 cm
+  // above the pad.
+  const Eigen::Vector3d sensor_in_l1(0.015, -0.010, 0.0);
+  const Eigen::Vector3d sensor_true = l1_site + site_from_structure * sensor_in_l1;
+  const double landed_yaw = structure_yaw_rad + 8.0 * kDeg;
 
   mission::MissionConfig m = ground_mission();
   m.approach_height_m = 1.0F;
@@ -41,13 +49,14 @@ TEST(MissionCompanion, RegistersALandedVehiclesSensor) {
   top.family = tag_family_info("tag36h11");
   top.tags.push_back(PadTag{100, 0.10, Eigen::Vector2d::Zero(), 0.0});
   MissionCompanionConfig cfg = companion_config("uav2", m, {top});
-  cfg.structure = {{"L1", l1, placed(l1_site, 0.0)}, {"L2", l2, placed(l2_site, 0.0)}};
-  cfg.axis = StructureAxis{l1_site, Eigen::Vector3d::UnitX()};
+  cfg.structure = {{"L1", l1, placed(l1_site, structure_yaw_rad)},
+                   {"L2", l2, placed(l2_site, structure_yaw_rad)}};
+  cfg.axis = StructureAxis{l1_site, site_from_structure * Eigen::Vector3d::UnitX()};
   cfg.sensor_in_top_tag_m = Eigen::Vector3d(0.0, 0.0, 0.10);
 
   render::Scene scene;
-  scene.pads.push_back({l1, placed(l1_site, 0.0), 0.02});
-  scene.pads.push_back({l2, placed(l2_site, 0.0), 0.02});
+  scene.pads.push_back({l1, placed(l1_site, structure_yaw_rad), 0.02});
+  scene.pads.push_back({l2, placed(l2_site, structure_yaw_rad), 0.02});
   render::TagPlacement tag;
   tag.id = 100;
   tag.side_m = 0.10;
@@ -78,7 +87,7 @@ TEST(MissionCompanion, RegistersALandedVehiclesSensor) {
   EXPECT_LT(r.registration.spread_m, 0.02);
   EXPECT_EQ(r.pad, "L1");
   ASSERT_TRUE(r.sensor_pad_m.has_value());
-  EXPECT_LT((r.sensor_pad_m->head<2>() - (sensor_true - l1_site).head<2>()).norm(), 0.02);
+  EXPECT_LT((r.sensor_pad_m->head<2>() - sensor_in_l1.head<2>()).norm(), 0.02);
   ASSERT_TRUE(r.along_axis_m.has_value());
   EXPECT_NEAR(*r.along_axis_m, 0.015, 0.02);
 
@@ -95,8 +104,17 @@ TEST(MissionCompanion, RegistersALandedVehiclesSensor) {
     ++registration_lines;
     EXPECT_EQ(j.at("pad"), "L1");
     EXPECT_NEAR(j.at("sensor_structure_m")[0].get<double>(), sensor_true.x(), 0.02);
+    EXPECT_NEAR(j.at("sensor_structure_m")[1].get<double>(), sensor_true.y(), 0.02);
   }
   EXPECT_EQ(registration_lines, 1);
+}
+
+TEST(MissionCompanion, RegistersALandedVehiclesSensor) {
+  registers_a_landed_vehicles_sensor(0.0);
+}
+
+TEST(MissionCompanion, RegistersOnAStructureThatDoesNotRunNorth) {
+  registers_a_landed_vehicles_sensor(90.0 * kDeg);
 }
 
 TEST(SensorRegistrar, NeedsAStructurePadInTheSameFrame) {

@@ -35,6 +35,11 @@ struct Location {
   std::string pad_file;                     // path as written in the mission file
   std::vector<int> tag_ids;                 // the pad's tags; detections of others are ignored
   std::array<float, 3> approx_pos_ned_m{};  // approximate landing point (z = pad surface)
+  // The pad's x axis from north, degrees, site frame. With approx_pos_ned_m
+  // it is the pad's pose in the structure frame that a registration refers
+  // to (survey both when registering); the landing aligns with the detected
+  // yaw, not this one.
+  float yaw_deg = 0.0F;
   LocationAction action = LocationAction::kLand;
   // land: time on the pad while the sensor records; register: hover time
   float dwell_s = 60.0F;
