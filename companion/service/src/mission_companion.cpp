@@ -68,6 +68,15 @@ struct MissionCompanion::Impl {
         registrar(std::move(r)) {}
 
   void step(int64_t now_us, std::vector<uint8_t>& out);
+  // The link core and the mission's adapter both write as this component:
+  // one sequence, handed to whichever writes (f) and taken back after.
+  template <class Writer, class F>
+  auto writing_as(Writer& w, F&& f) {
+    w.set_next_sequence(next_sequence);
+    auto r = f();
+    next_sequence = w.next_sequence();
+    return r;
+  }
   void follow_registration(int64_t now_us);
   std::optional<NavState> nav_at(int64_t capture_us, int64_t now_us);
 
@@ -92,6 +101,7 @@ struct MissionCompanion::Impl {
   std::vector<SensorRegistration> registrations;
   MissionCompanionHealth counts;
   std::ostream* frame_log = nullptr;
+  uint8_t next_sequence = 0;
 };
 
 Expected<MissionCompanion> MissionCompanion::create(MissionCompanionConfig config,
@@ -179,7 +189,7 @@ std::vector<uint8_t> MissionCompanion::on_frame(const cv::Mat& gray, int64_t cap
 
   std::vector<uint8_t> out;
   if (m.streaming && m.stream_location == loc) {
-    out = m.link.landing_target(r, pipeline.pad(), now_us);
+    out = m.writing_as(m.link, [&] { return m.link.landing_target(r, pipeline.pad(), now_us); });
     if (!out.empty()) ++m.counts.landing_targets;
   }
   if (mission.state() == mission::State::kRegister && m.registrar.active()) {
@@ -227,8 +237,9 @@ void MissionCompanion::Impl::step(int64_t now_us, std::vector<uint8_t>& out) {
   abort_requested = false;
   measurement_done = false;
   cs.events.swap(events_in);
-  const mission::TickResult r =
-      session.tick(static_cast<std::uint64_t>(std::max<int64_t>(now_us, 0)), rx, cs);
+  const mission::TickResult r = writing_as(session, [&] {
+    return session.tick(static_cast<std::uint64_t>(std::max<int64_t>(now_us, 0)), rx, cs);
+  });
   rx.clear();
   out.insert(out.end(), r.bytes.begin(), r.bytes.end());
   for (const mission::LandingTargetStreamIntent& s : r.landing_target_stream) {
@@ -259,7 +270,7 @@ void MissionCompanion::Impl::follow_registration(int64_t now_us) {
 
 std::vector<uint8_t> MissionCompanion::tick(int64_t now_us) {
   Impl& m = *impl_;
-  std::vector<uint8_t> out = m.link.poll(now_us);
+  std::vector<uint8_t> out = m.writing_as(m.link, [&] { return m.link.poll(now_us); });
   if (!m.next_step_us || now_us >= *m.next_step_us) {
     m.next_step_us = now_us + m.config.mission_period_us;
     m.step(now_us, out);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,6 +38,10 @@ class FcWorld {
   std::vector<mav::LandingTarget> landing_targets;
   std::vector<int64_t> landing_target_age_us;  // FC time at arrival - time_usec
   std::vector<std::string> status_texts;
+  long companion_frames = 0;
+  // Frames whose sequence number did not follow the previous one of the
+  // same system and component (what a receiver counts as lost).
+  long companion_sequence_gaps = 0;
   long frames_rendered = 0;
   bool send_telemetry = true;
   double frame_period_s = 0.1;
@@ -135,6 +140,12 @@ class FcWorld {
   // Companion -> FC: commands become the fake copter's intents.
   void receive(const std::vector<uint8_t>& bytes) {
     parser_.feed(bytes.data(), bytes.size(), [&](const mav::Frame& f) {
+      const uint16_t sender = static_cast<uint16_t>(f.system_id << 8 | f.component_id);
+      auto last = last_sequence_.find(sender);
+      if (last != last_sequence_.end() && f.sequence != static_cast<uint8_t>(last->second + 1))
+        ++companion_sequence_gaps;
+      last_sequence_[sender] = f.sequence;
+      ++companion_frames;
       if (auto m = mav::decode<mav::CommandLong>(f)) {
         if (m->command == mission::kMavCmdDoSetMode) {
           copter.obey(mission::SetModeIntent{
@@ -168,6 +179,7 @@ class FcWorld {
   render::Scene scene_;
   mav::Encoder encoder_{1, 1};
   mav::Parser parser_;
+  std::map<uint16_t, uint8_t> last_sequence_;  // per system << 8 | component
   std::vector<uint8_t> to_companion_;
   int64_t next_heartbeat_us_ = 0;
   int64_t next_nav_us_ = 0;

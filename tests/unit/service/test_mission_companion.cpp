@@ -98,6 +98,9 @@ TEST(MissionCompanion, FliesALandingMissionWithRealVision) {
   EXPECT_NEAR(static_cast<double>(h.clock.offset_us), FcWorld::kFcOffsetUs, 15'000.0);
   EXPECT_EQ(h.poses_without_nav, 0);
   EXPECT_GT(h.poses, 10);
+  // The link core and the mission write as one component, with one sequence.
+  EXPECT_GT(world.companion_frames, 100);
+  EXPECT_EQ(world.companion_sequence_gaps, 0);
 
   // Vision is idle on the pad: frames are counted, not processed.
   EXPECT_FALSE(mc.wants_frame(world.now_us()));

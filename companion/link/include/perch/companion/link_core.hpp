@@ -59,6 +59,11 @@ class LinkCore {
   const TimesyncEstimator& timesync() const { return timesync_; }
   const LinkCounters& counters() const { return counters_; }
   const mav::ParserStats& parser_stats() const { return parser_.stats(); }
+  // Sequence number of the next frame written: a process with a second
+  // writer for the same component hands it over (MAVLink numbers a
+  // component's frames; a receiver counts gaps as loss).
+  uint8_t next_sequence() const { return encoder_.sequence(); }
+  void set_next_sequence(uint8_t sequence) { encoder_.set_sequence(sequence); }
 
  private:
   template <class M>

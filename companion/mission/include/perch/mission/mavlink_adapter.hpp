@@ -71,6 +71,9 @@ class MavlinkAdapter {
 
   const MavlinkAdapterStats& stats() const { return stats_; }
   mav::ParserStats parser_stats() const { return parser_.stats(); }
+  // Sequence number of the next frame written (see LinkCore::next_sequence).
+  std::uint8_t next_sequence() const { return encoder_.sequence(); }
+  void set_next_sequence(std::uint8_t sequence) { encoder_.set_sequence(sequence); }
 
  private:
   void on_frame(const mav::Frame& frame, std::uint64_t now_us);

@@ -47,6 +47,8 @@ class MissionSession {
 
   const Mission& mission() const { return mission_; }
   const MavlinkAdapter& adapter() const { return adapter_; }
+  std::uint8_t next_sequence() const { return adapter_.next_sequence(); }
+  void set_next_sequence(std::uint8_t sequence) { adapter_.set_next_sequence(sequence); }
   // For records the session does not make itself (registrations).
   MissionLog& log() { return log_; }
 
