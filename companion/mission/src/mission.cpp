@@ -139,7 +139,10 @@ void Mission::enter(State next, const std::string& event) {
 }
 
 void Mission::emit_status(Severity severity, const std::string& text) {
-  out_->intents.push_back(StatusTextIntent{severity, text});
+  // Emplaced: GCC 12 reports push_back of a variant temporary holding a
+  // std::string alternative as maybe-uninitialized (see mission_failsafe.cpp).
+  out_->intents.emplace_back(std::in_place_type<StatusTextIntent>,
+                             StatusTextIntent{severity, text});
 }
 
 void Mission::abort(const std::string& why) {
@@ -148,23 +151,50 @@ void Mission::abort(const std::string& why) {
   enter(State::kAborted, why);
 }
 
+void Mission::skip_location(int index, const std::string& why) {
+  LocationOutcome& o = outcomes_[static_cast<std::size_t>(index)];
+  o.result = LocationOutcome::Result::kSkipped;
+  o.reason = why;
+  o.leave_time_us = now_us_;
+  out_->events.push_back("skipped " + config_.locations[static_cast<std::size_t>(index)].name);
+}
+
 void Mission::skip_pending(const std::string& why) {
   for (std::size_t i = 0; i < outcomes_.size(); ++i) {
-    LocationOutcome& o = outcomes_[i];
-    if (o.result != LocationOutcome::Result::kPending) continue;
-    o.result = LocationOutcome::Result::kSkipped;
-    o.reason = why;
-    o.leave_time_us = now_us_;
-    out_->events.push_back("skipped " + config_.locations[i].name);
+    if (outcomes_[i].result == LocationOutcome::Result::kPending) {
+      skip_location(static_cast<int>(i), why);
+    }
   }
 }
 
+namespace {
+
+// "V skipped L" for an awaited "V landed L", "V left L" or "V registered L"
+// (the milestones a location of vehicle V reaches, or not); empty otherwise.
+std::string skipped_counterpart(const std::string& wanted) {
+  const std::size_t first = wanted.find(' ');
+  const std::size_t last = wanted.rfind(' ');
+  if (first == std::string::npos || last == first) return {};
+  const std::string verb = wanted.substr(first + 1, last - first - 1);
+  if (verb != "landed" && verb != "left" && verb != "registered") return {};
+  return wanted.substr(0, first) + " skipped" + wanted.substr(last);
+}
+
+}  // namespace
+
 Mission::Gate Mission::gate(int index) {
   const std::string& wanted = config_.locations[static_cast<std::size_t>(index)].wait_for;
-  if (wanted.empty() ||
-      std::find(seen_events_.begin(), seen_events_.end(), wanted) != seen_events_.end()) {
+  auto seen = [&](const std::string& e) {
+    return std::find(seen_events_.begin(), seen_events_.end(), e) != seen_events_.end();
+  };
+  if (wanted.empty() || seen(wanted)) {
     gate_wait_since_us_ = 0;
     return Gate::kOpen;
+  }
+  const std::string never = skipped_counterpart(wanted);
+  if (!never.empty() && seen(never)) {
+    gate_wait_since_us_ = 0;
+    return Gate::kNever;
   }
   if (gate_wait_since_us_ == 0) {
     gate_wait_since_us_ = now_us_;
@@ -175,6 +205,11 @@ Mission::Gate Mission::gate(int index) {
     return Gate::kTimedOut;
   }
   return Gate::kWait;
+}
+
+std::string Mission::never_text(int index) const {
+  const std::string& wanted = config_.locations[static_cast<std::size_t>(index)].wait_for;
+  return "'" + wanted + "' cannot come: " + skipped_counterpart(wanted);
 }
 
 std::string Mission::waited_text(int index) const {
@@ -382,13 +417,11 @@ void Mission::start_location(int index) {
 }
 
 void Mission::location_failed(const std::string& why) {
+  skip_location(location_, why);
   LocationOutcome& o = outcomes_[static_cast<std::size_t>(location_)];
-  o.result = LocationOutcome::Result::kSkipped;
-  o.reason = why;
-  o.leave_time_us = now_us_;
-  out_->events.push_back("skipped " + config_.locations[static_cast<std::size_t>(location_)].name);
   o.pad_estimate_ned_m = pad_ ? std::optional<Vec3f>(pad_->pad_pos_ned_m) : std::nullopt;
-  out_->intents.push_back(LandingTargetStreamIntent{false, -1});
+  out_->intents.emplace_back(std::in_place_type<LandingTargetStreamIntent>,
+                             LandingTargetStreamIntent{false, -1});
   const int next = location_ + 1;
   if (config_.failsafe.location_failed == LocationFailedAction::kReturnHome ||
       next >= static_cast<int>(config_.locations.size())) {
@@ -426,6 +459,7 @@ void Mission::run_transit() {
     // Hover where we are while the location waits for another vehicle.
     const Gate g = gate(location_);
     if (g == Gate::kTimedOut) return location_failed(waited_text(location_));
+    if (g == Gate::kNever) return location_failed(never_text(location_));
     if (g == Gate::kWait) {
       setpoint_vel_ned_mps_ = {0, 0, 0};
       state_entry_us_ = now_us_;  // the transit limit starts when the transit does

@@ -138,18 +138,24 @@ void Mission::run_landed() {
     emit_status(Severity::kWarning, loc.name + ": no measurement-done before dwell limit");
   }
 
+  const int count = static_cast<int>(config_.locations.size());
   int next = location_ + 1;
-  if (next < static_cast<int>(config_.locations.size())) {
+  while (next < count) {
     const Gate g = gate(next);
     if (g == Gate::kWait) return;
     if (g == Gate::kTimedOut) {
       skip_pending(waited_text(next));
-      next = static_cast<int>(config_.locations.size());
+      next = count;
+    } else if (g == Gate::kNever) {
+      skip_location(next, never_text(next));
+      ++next;
+      continue;
     }
+    break;
   }
   o.leave_time_us = now_us_;
   out_->events.push_back("left " + loc.name);
-  if (next < static_cast<int>(config_.locations.size())) {
+  if (next < count) {
     after_takeoff_ = AfterTakeoff::kTransit;
     next_location_ = next;
     enter(State::kArming, "dwell complete");

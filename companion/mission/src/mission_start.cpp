@@ -65,6 +65,12 @@ void Mission::run_preflight() {
   if (failing.empty()) {
     const Gate g = gate(first_location_);
     if (g == Gate::kTimedOut) return abort(waited_text(first_location_));
+    if (g == Gate::kNever) {
+      // Not flown for nothing: skip it, and the next one is checked next step.
+      skip_location(first_location_, never_text(first_location_));
+      ++first_location_;
+      return;
+    }
     if (g == Gate::kWait) {
       state_entry_us_ = now_us_;  // the preflight limit is for failing checks, not for waiting
       return;

@@ -121,6 +121,69 @@ TEST(TwoVehicles, FollowThePaperExperiment) {
   EXPECT_LT(horizontal_distance_m(f1.pos_ned_m, kPad[2]), 0.2F);
 }
 
+// The awaited milestone cannot come once its vehicle reports that location
+// skipped: the waiting location is skipped at once, and the vehicle goes on.
+TEST(WaitFor, AnAwaitedLocationSkippedByItsVehicleIsSkippedAtOnce) {
+  MissionConfig c = base();
+  c.limits.wait_event_s = 300.0F;
+  c.locations = {register_at("R1", 0, "uav1 landed L1"), land_at("L2", 1, 5.0F, ""),
+                 register_at("R3", 2, "uav1 landed L3")};
+  Mission m(c);
+  FakeCopter fc;
+  add_structure_pads(fc);
+  StepInput in = fc.input();
+  in.start_requested = true;
+  fc.step(m, 0.05F, in);
+  // At home, waiting for R1.
+  fc.run(m, 5.0F);
+  ASSERT_EQ(m.state(), State::kPreflight);
+  EXPECT_EQ(fc.count<ArmDisarmIntent>(), 0);
+  in = fc.input();
+  in.events = {"uav1 skipped L1", "uav1 skipped L3"};
+  const StepOutput out = fc.step(m, 0.05F, in);
+  EXPECT_EQ(m.outcomes()[0].result, LocationOutcome::Result::kSkipped);
+  EXPECT_EQ(m.outcomes()[0].reason, "'uav1 landed L1' cannot come: uav1 skipped L1");
+  EXPECT_NE(std::find(out.events.begin(), out.events.end(), "skipped R1"), out.events.end());
+  // L2 is flown; R3, waited for from the pad, is skipped when leaving it.
+  ASSERT_TRUE(fc.run(m, 300.0F));
+  EXPECT_EQ(m.state(), State::kDone) << m.abort_reason();
+  EXPECT_EQ(m.outcomes()[1].result, LocationOutcome::Result::kLanded);
+  EXPECT_EQ(m.outcomes()[2].result, LocationOutcome::Result::kSkipped);
+  EXPECT_EQ(m.outcomes()[2].reason, "'uav1 landed L3' cannot come: uav1 skipped L3");
+  // Well within the 300 s it would have waited.
+  EXPECT_LT(static_cast<double>(fc.now_us) * 1e-6, 200.0);
+}
+
+// In the air, a location whose awaited milestone became impossible fails
+// like one whose pad is not found (location_failed decides what follows).
+TEST(WaitFor, AnImpossibleWaitInTransitFailsTheLocation) {
+  MissionConfig c = base();
+  c.limits.wait_event_s = 300.0F;
+  c.limits.search_s = 10.0F;
+  // L1's pad is not there: skipped in the air, L2's wait is then checked in
+  // transit, hovering.
+  c.locations = {land_at("L1", 0, 5.0F, ""), land_at("L2", 1, 5.0F, "uav2 landed L9")};
+  Mission m(c);
+  FakeCopter fc;
+  add_structure_pads(fc);
+  fc.pads[0].visible = false;
+  StepInput in = fc.input();
+  in.start_requested = true;
+  fc.step(m, 0.05F, in);
+  while (!(m.state() == State::kTransit && m.location_index() == 1) && fc.now_us < 200'000'000ULL)
+    fc.step(m);
+  ASSERT_EQ(m.state(), State::kTransit);
+  fc.run(m, 5.0F);
+  ASSERT_EQ(m.state(), State::kTransit);  // hovering: the gate is closed
+  EXPECT_FALSE(fc.on_ground);
+  in = fc.input();
+  in.events = {"uav2 skipped L9"};
+  fc.step(m, 0.05F, in);
+  EXPECT_EQ(m.outcomes()[1].result, LocationOutcome::Result::kSkipped);
+  EXPECT_EQ(m.outcomes()[1].reason, "'uav2 landed L9' cannot come: uav2 skipped L9");
+  EXPECT_EQ(m.state(), State::kReturnHome);  // the last location: the mission ends
+}
+
 TEST(WaitFor, TimesOutAtHomeWithoutFlying) {
   MissionConfig c = base();
   c.limits.wait_event_s = 30.0F;

@@ -146,9 +146,13 @@ class Mission {
   void run_landing();
 
   // Shared paths.
-  enum class Gate { kOpen, kWait, kTimedOut };
+  // A location's wait_for: open, still waiting, waited too long, or never
+  // (the awaited "V landed|left|registered L" cannot come: V skipped L).
+  enum class Gate { kOpen, kWait, kTimedOut, kNever };
   Gate gate(int index);
   std::string waited_text(int index) const;
+  std::string never_text(int index) const;
+  void skip_location(int index, const std::string& why);
   void start_location(int index);
   void location_failed(const std::string& why);
   void retry_landing(const std::string& why);
