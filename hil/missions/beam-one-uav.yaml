@@ -12,18 +12,23 @@ name: beam-one-uav
 home_ned_m: [0.0, 0.0, 0.0]
 search_height_m: 5.0          # above home: 2.0 m above the beam
 approach_height_m: 1.0        # hover above the pad before aligning and landing
-speeds: {transit_mps: 1.0, search_mps: 0.4, approach_mps: 0.25}
+speeds: {transit_mps: 1.0, search_mps: 0.8, approach_mps: 0.25}
 # GPS-grade navigation (1 m bias, 1-sigma per axis; the HIL world's
-# conditions): the pad lies farther than r from where the vehicle believes
-# with probability exp(-r^2/2): 7 % beyond 2.3 m (the old +-1.5 m square plus
-# the footprint; beam-two-uav seed 1 run 15 missed every location at 2.5 m),
-# 0.4 % beyond 3.4 m, which the +-2.5 m square plus the footprint covers. The
-# camera sees 2.3 m x 1.7 m at 2 m, so 1 m lanes still overlap; about 60 s
-# at 0.4 m/s.
+# conditions). The camera (fx 810 px, 640 x 480) sees 1.58 m east x 1.19 m
+# north from 2 m, so a 10 cm tag is wholly in view within 0.74 m east and
+# 0.55 m north of the camera less its half size. The expanding square runs
+# its outermost ring on the +-3 m boundary and leaves no point farther than
+# 0.6 lanes from its path (0.40 m with 0.7 m lanes): it finds a pad up to
+# about 3.4 m north and 3.6 m east of where the vehicle believes it, missed
+# with probability 0.1 % (beam seed 2 run 9's uav1 was 3.6 m off east; the
+# +-2.5 m square with 1 m lanes, whose last ring was at +-2 m, missed it,
+# and seed 2 run 13's uav2 passed 0.9 m from uav1's top tag). 80 m of path,
+# 100 s at 0.8 m/s when the pad is at the far corner; found near the centre
+# it takes seconds.
 search:
   pattern: expanding_square   # around the approximate position
-  half_width_m: 2.5
-  lane_spacing_m: 1.0         # under the camera footprint at 2 m
+  half_width_m: 3.0
+  lane_spacing_m: 0.7         # 0.6 lanes inside the footprint's 0.55 m, with margin
 detections_to_confirm: 3
 setpoint_period_s: 0.1
 time_limits_s:
@@ -31,7 +36,7 @@ time_limits_s:
   arm: 15
   takeoff: 20
   transit: 30
-  search: 90
+  search: 130
   approach: 20
   align_yaw: 15
   land: 40

@@ -12,16 +12,13 @@ name: beam-two-uav
 defaults:
   search_height_m: 5.0
   approach_height_m: 1.0
-  # Search at 0.8 m/s: the +-2.5 m square in its 90 s (at 0.4 m/s seed 1
-  # run 15's uav2, its navigation 2.6 m off, passed no closer than 1.0 m to
-  # UAV 1's top tag before the time ran out).
+  # Search at 0.8 m/s over +-3 m with 0.7 m lanes (see beam-one-uav.yaml):
+  # the pads and UAV 1's top tag up to about 3.4 m north and 3.6 m east of
+  # where a vehicle's navigation puts them.
   speeds: {transit_mps: 1.0, search_mps: 0.8, approach_mps: 0.25}
-  # GPS-grade navigation (1 m bias, 1-sigma per axis): the square covers
-  # +-2.5 m plus the camera footprint (2.3 m x 1.7 m at 2 m), 3.4 m: the
-  # bias exceeds it with probability 0.4 % (see beam-one-uav.yaml).
-  search: {pattern: expanding_square, half_width_m: 2.5, lane_spacing_m: 1.0}
+  search: {pattern: expanding_square, half_width_m: 3.0, lane_spacing_m: 0.7}
   detections_to_confirm: 3
-  time_limits_s: {preflight: 30, arm: 15, takeoff: 20, transit: 30, search: 90, approach: 20,
+  time_limits_s: {preflight: 30, arm: 15, takeoff: 20, transit: 30, search: 130, approach: 20,
                   align_yaw: 15, land: 40, return_home: 60, link_hold: 5, wait_event: 300}
   tolerances: {waypoint_m: 0.2, altitude_m: 0.2, hover_m: 0.10, yaw_deg: 5, settle_s: 1.0}
   failsafe: {location_failed: next_location, finish: return_home, land_retries: 2,

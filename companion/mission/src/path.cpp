@@ -44,16 +44,27 @@ std::vector<Vec3f> search_waypoints(const SearchConfig& config, const Vec3f& cen
     }
     return points;
   }
-  // Expanding square: N, E, S, W with lengths s, s, 2s, 2s, ...
+  // Expanding square: N, E, S, W with lengths s, s, 2s, 2s, ..., each leg
+  // clamped to the square, until a leg has run along each of its four
+  // edges: the outermost ring is the square's boundary whatever h / s is
+  // (without the clamp, h = 2.5, s = 1 stopped at +-2).
   static constexpr float kDir[4][2] = {{1.0F, 0.0F}, {0.0F, 1.0F}, {-1.0F, 0.0F}, {0.0F, -1.0F}};
+  constexpr float kEps = 1e-4F;
   float north = 0.0F;
   float east = 0.0F;
+  bool edge_run[4] = {false, false, false, false};  // along north = +h, east = +h, -h, -h
   points.push_back({center_ned_m[0], center_ned_m[1], z});
-  for (int leg = 0;; ++leg) {
+  for (int leg = 0; leg < 4096 && !(edge_run[0] && edge_run[1] && edge_run[2] && edge_run[3]);
+       ++leg) {
     const float length = s * static_cast<float>(leg / 2 + 1);
-    const float n = north + kDir[leg % 4][0] * length;
-    const float e = east + kDir[leg % 4][1] * length;
-    if (std::fabs(n) > h + 1e-4F || std::fabs(e) > h + 1e-4F) break;
+    const float* d = kDir[leg % 4];
+    const float n = std::fmax(-h, std::fmin(h, north + d[0] * length));
+    const float e = std::fmax(-h, std::fmin(h, east + d[1] * length));
+    if (d[0] != 0.0F && std::fabs(std::fabs(east) - h) < kEps) edge_run[east > 0.0F ? 1 : 3] = true;
+    if (d[1] != 0.0F && std::fabs(std::fabs(north) - h) < kEps) {
+      edge_run[north > 0.0F ? 0 : 2] = true;
+    }
+    if (n == north && e == east) continue;
     north = n;
     east = e;
     points.push_back({center_ned_m[0] + north, center_ned_m[1] + east, z});

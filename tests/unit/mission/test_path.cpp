@@ -34,14 +34,58 @@ TEST(SearchPattern, ExpandingSquareGrowsFromTheCentre) {
   c.half_width_m = 1.0F;
   c.lane_spacing_m = 0.5F;
   const auto w = search_waypoints(c, {0.0F, 0.0F, 0.0F}, 2.0F);
-  // centre, N 0.5, E 0.5, S 1, W 1, N 1.5, E 1.5, S 2, W 2 (then N 2.5 would leave)
-  ASSERT_EQ(w.size(), 9U);
+  // centre, N 0.5, E 0.5, S 1, W 1, N 1.5, E 1.5, S 2, W 2, then N along the
+  // west edge (clamped to the square), the last one not yet run along.
+  ASSERT_EQ(w.size(), 10U);
   EXPECT_FLOAT_EQ(w[1][0], 0.5F);
   EXPECT_FLOAT_EQ(w[2][1], 0.5F);
   EXPECT_FLOAT_EQ(w[3][0], -0.5F);
   EXPECT_FLOAT_EQ(w[4][1], -0.5F);
   EXPECT_FLOAT_EQ(w[8][0], -1.0F);
   EXPECT_FLOAT_EQ(w[8][1], -1.0F);
+  EXPECT_FLOAT_EQ(w[9][0], 1.0F);
+  EXPECT_FLOAT_EQ(w[9][1], -1.0F);
+}
+
+// Distance from p to the polyline w (horizontal).
+float distance_to_path_m(const std::vector<Vec3f>& w, float n, float e) {
+  float best = 1e9F;
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    const float dn = w[i + 1][0] - w[i][0], de = w[i + 1][1] - w[i][1];
+    const float len2 = dn * dn + de * de;
+    float t = len2 > 0.0F ? ((n - w[i][0]) * dn + (e - w[i][1]) * de) / len2 : 0.0F;
+    t = std::fmax(0.0F, std::fmin(1.0F, t));
+    best = std::fmin(best, std::hypot(n - w[i][0] - t * dn, e - w[i][1] - t * de));
+  }
+  return best;
+}
+
+// Whatever the half width is in lanes, the legs reach the square's edges and
+// no point of it is farther than about half a lane from the path (the camera
+// footprint must cover 0.6 lanes). Before the clamp, +-2.5 m with 1 m lanes
+// stopped at +-2 m and left the corners 0.7 m from the path.
+TEST(SearchPattern, ExpandingSquareCoversTheWholeSquare) {
+  for (const float spacing : {1.0F, 0.8F, 0.7F, 0.5F}) {
+    SearchConfig c;
+    c.pattern = SearchPattern::kExpandingSquare;
+    c.half_width_m = 2.5F;
+    c.lane_spacing_m = spacing;
+    const auto w = search_waypoints(c, {1.0F, -2.0F, 0.0F}, 3.0F);
+    float worst = 0.0F;
+    for (int i = 0; i <= 50; ++i) {
+      for (int j = 0; j <= 50; ++j) {
+        const float n = 1.0F - 2.5F + 0.1F * static_cast<float>(i);
+        const float e = -2.0F - 2.5F + 0.1F * static_cast<float>(j);
+        worst = std::fmax(worst, distance_to_path_m(w, n, e));
+      }
+    }
+    EXPECT_LE(worst, 0.6F * spacing) << "lanes " << spacing << " m";
+    for (const Vec3f& p : w) {
+      EXPECT_LE(std::fabs(p[0] - 1.0F), 2.5F + 1e-4F);
+      EXPECT_LE(std::fabs(p[1] + 2.0F), 2.5F + 1e-4F);
+      EXPECT_FLOAT_EQ(p[2], -3.0F);
+    }
+  }
 }
 
 TEST(PathFollower, MovesAtTheGivenSpeedAndWaitsForALaggingVehicle) {
