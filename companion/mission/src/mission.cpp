@@ -229,6 +229,21 @@ CommandTracker::Status Mission::track(bool confirmed) {
   return tracker_.update(now_us_, in_->acks, confirmed, out_->intents);
 }
 
+CommandTracker::Status Mission::ensure_guided() {
+  if (phase_ == 0) {
+    if (mode_is(CopterMode::kGuided)) {
+      phase_ = 2;
+    } else {
+      send_tracked(SetModeIntent{CopterMode::kGuided});
+      phase_ = 1;
+    }
+  }
+  if (phase_ != 1) return CommandTracker::Status::kAccepted;
+  const auto st = track(mode_is(CopterMode::kGuided));
+  if (st == CommandTracker::Status::kAccepted) phase_ = 2;
+  return st;
+}
+
 bool Mission::mode_is(CopterMode mode) const {
   return in_->vehicle.custom_mode == static_cast<std::uint32_t>(mode);
 }
@@ -438,22 +453,13 @@ void Mission::location_failed(const std::string& why) {
 
 void Mission::run_transit() {
   if (elapsed_s() > config_.limits.transit_s) return enter(State::kReturnHome, "transit timed out");
-  if (phase_ == 0) {
-    init_setpoint_if_needed();
-    if (mode_is(CopterMode::kGuided)) {
-      phase_ = 2;
-    } else {
-      send_tracked(SetModeIntent{CopterMode::kGuided});
-      phase_ = 1;
-    }
-  }
-  if (phase_ == 1) {
-    const auto st = track(mode_is(CopterMode::kGuided));
+  if (phase_ == 0) init_setpoint_if_needed();
+  if (phase_ <= 1) {
+    const auto st = ensure_guided();
     if (st == CommandTracker::Status::kFailed) {
       return enter(State::kReturnHome, tracker_.failure_reason());
     }
     if (st != CommandTracker::Status::kAccepted) return;
-    phase_ = 2;
   }
   if (phase_ == 2) {
     // Hover where we are while the location waits for another vehicle.

@@ -77,18 +77,13 @@ void Mission::run_precision_land() {
 
 void Mission::run_reacquire() {
   if (elapsed_s() > config_.limits.approach_s) return location_failed("reacquire timed out");
-  if (phase_ == 0) {
-    send_tracked(SetModeIntent{CopterMode::kGuided});
-    phase_ = 1;
-  }
-  if (phase_ == 1) {
-    const auto st = track(mode_is(CopterMode::kGuided));
+  if (phase_ <= 1) {
+    const auto st = ensure_guided();
     if (st == CommandTracker::Status::kFailed) {
       return enter(State::kReturnHome, tracker_.failure_reason());
     }
     if (st != CommandTracker::Status::kAccepted) return;
     setpoint_ned_m_.reset();  // start the climb from where the vehicle is
-    phase_ = 2;
   }
   const Vec3f target = hover_point_over_pad();
   slew_setpoint_toward(target, config_.approach_speed_mps, hold_yaw_rad_);

@@ -94,19 +94,10 @@ void Mission::run_arming() {
     abort("arming timed out");
     return;
   }
-  if (phase_ == 0) {
-    if (mode_is(CopterMode::kGuided)) {
-      phase_ = 2;
-    } else {
-      send_tracked(SetModeIntent{CopterMode::kGuided});
-      phase_ = 1;
-    }
-  }
-  if (phase_ == 1) {
-    const auto st = track(mode_is(CopterMode::kGuided));
+  if (phase_ <= 1) {
+    const auto st = ensure_guided();
     if (st == CommandTracker::Status::kFailed) return abort(tracker_.failure_reason());
     if (st != CommandTracker::Status::kAccepted) return;
-    phase_ = 2;
   }
   if (phase_ == 2) {
     if (in_->vehicle.armed) return enter_taking_off();

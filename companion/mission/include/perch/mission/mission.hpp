@@ -160,6 +160,10 @@ class Mission {
   void skip_pending(const std::string& why);
   void send_tracked(const Intent& intent);
   CommandTracker::Status track(bool confirmed);
+  // Phases 0 and 1 of a state that flies in GUIDED: ask for the mode unless
+  // the vehicle is in it, then follow the request. kAccepted once in GUIDED
+  // (phase_ 2), kFailed when refused or unanswered, else still waiting.
+  CommandTracker::Status ensure_guided();
   std::vector<std::string> failing_preflight_checks() const;
 
   // Setpoints.
