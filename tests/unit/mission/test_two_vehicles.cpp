@@ -51,6 +51,13 @@ void add_structure_pads(FakeCopter& fc) {
   }
 }
 
+// The operator's start, one step.
+void start(Mission& m, FakeCopter& fc) {
+  StepInput in = fc.input();
+  in.start_requested = true;
+  fc.step(m, 0.05F, in);
+}
+
 std::vector<std::string> prefixed(const std::string& who, const std::vector<std::string>& e) {
   std::vector<std::string> out;
   for (const std::string& s : e)
@@ -131,14 +138,12 @@ TEST(WaitFor, AnAwaitedLocationSkippedByItsVehicleIsSkippedAtOnce) {
   Mission m(c);
   FakeCopter fc;
   add_structure_pads(fc);
-  StepInput in = fc.input();
-  in.start_requested = true;
-  fc.step(m, 0.05F, in);
+  start(m, fc);
   // At home, waiting for R1.
   fc.run(m, 5.0F);
   ASSERT_EQ(m.state(), State::kPreflight);
   EXPECT_EQ(fc.count<ArmDisarmIntent>(), 0);
-  in = fc.input();
+  StepInput in = fc.input();
   in.events = {"uav1 skipped L1", "uav1 skipped L3"};
   const StepOutput out = fc.step(m, 0.05F, in);
   EXPECT_EQ(m.outcomes()[0].result, LocationOutcome::Result::kSkipped);
@@ -167,16 +172,14 @@ TEST(WaitFor, AnImpossibleWaitInTransitFailsTheLocation) {
   FakeCopter fc;
   add_structure_pads(fc);
   fc.pads[0].visible = false;
-  StepInput in = fc.input();
-  in.start_requested = true;
-  fc.step(m, 0.05F, in);
+  start(m, fc);
   while (!(m.state() == State::kTransit && m.location_index() == 1) && fc.now_us < 200'000'000ULL)
     fc.step(m);
   ASSERT_EQ(m.state(), State::kTransit);
   fc.run(m, 5.0F);
   ASSERT_EQ(m.state(), State::kTransit);  // hovering: the gate is closed
   EXPECT_FALSE(fc.on_ground);
-  in = fc.input();
+  StepInput in = fc.input();
   in.events = {"uav2 skipped L9"};
   fc.step(m, 0.05F, in);
   EXPECT_EQ(m.outcomes()[1].result, LocationOutcome::Result::kSkipped);
@@ -191,9 +194,7 @@ TEST(WaitFor, TimesOutAtHomeWithoutFlying) {
   Mission m(c);
   FakeCopter fc;
   add_structure_pads(fc);
-  StepInput in = fc.input();
-  in.start_requested = true;
-  fc.step(m, 0.05F, in);
+  start(m, fc);
   ASSERT_TRUE(fc.run(m, 60.0F));
   EXPECT_EQ(m.state(), State::kAborted);
   EXPECT_EQ(m.abort_reason(), "waited 30 s for 'never'");
@@ -207,9 +208,7 @@ TEST(WaitFor, TimesOutOnAPadAndFinishes) {
   Mission m(c);
   FakeCopter fc;
   add_structure_pads(fc);
-  StepInput in = fc.input();
-  in.start_requested = true;
-  fc.step(m, 0.05F, in);
+  start(m, fc);
   ASSERT_TRUE(fc.run(m, 600.0F));
   EXPECT_EQ(m.state(), State::kDone);
   EXPECT_EQ(m.outcomes()[0].result, LocationOutcome::Result::kLanded);
