@@ -9,11 +9,16 @@
 #include "perch/companion/capture_thread.hpp"
 #include "perch/companion/frame_source.hpp"
 #include "perch/companion/link_core.hpp"
+#include "perch/companion/nav_history.hpp"
 #include "serial_link.hpp"
 
 namespace perch::companion {
 
 namespace {
+
+// An attitude sample this close to the capture time (ATTITUDE comes at
+// 50 Hz or more), else the pose solver goes without.
+constexpr int64_t kAttitudeMatchUs = 50'000;
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) {
@@ -65,6 +70,7 @@ int run_command(int argc, char** argv) {
   LinkConfig link_cfg;
   link_cfg.landing_target.target_num = static_cast<uint8_t>(*target_num);
   LinkCore link(link_cfg);
+  NavHistory nav;  // the FC's attitudes, for the pose solver at capture time
   SerialLink serial(args->get("serial"), static_cast<int>(*baud), log);
   int64_t next_status_us = monotonic_us() + 5000000;
   std::optional<Pipeline> pipeline;
@@ -72,7 +78,10 @@ int run_command(int argc, char** argv) {
 
   while (!g_stop) {
     const std::vector<uint8_t> rx = serial.read(2, monotonic_us());
-    if (!rx.empty()) link.on_bytes(rx.data(), rx.size(), monotonic_us());
+    if (!rx.empty()) {
+      link.on_bytes(rx.data(), rx.size(), monotonic_us());
+      nav.on_bytes(rx.data(), rx.size());
+    }
     send(link.poll(monotonic_us()));
 
     auto frame = capture.take_newest(5);
@@ -93,7 +102,9 @@ int run_command(int argc, char** argv) {
       pipeline.emplace(std::move(p.value()));
     }
     const int64_t t = monotonic_us();
-    const auto attitude = link.attitude_at(frame->capture_time_us, t);
+    const auto fc_us = link.timesync().to_fc_us(frame->capture_time_us, t);
+    const std::optional<Eigen::Quaterniond> attitude =
+        fc_us ? nav.attitude_at(*fc_us, kAttitudeMatchUs) : std::nullopt;
     const FrameResult r = pipeline->process(frame->gray, frame->capture_time_us, attitude);
     send(link.landing_target(r, pipeline->pad(), monotonic_us()));
 

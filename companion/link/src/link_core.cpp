@@ -32,19 +32,8 @@ void LinkCore::handle(const mav::Frame& frame, int64_t now_us) {
       if (auto reply = timesync_.on_timesync(msg, now_us)) append(*reply);
     } else if constexpr (std::is_same_v<M, mav::Attitude> ||
                          std::is_same_v<M, mav::AttitudeQuaternion>) {
-      Eigen::Quaterniond q;
-      if constexpr (std::is_same_v<M, mav::Attitude>) {
-        q = Eigen::AngleAxisd(msg.yaw, Eigen::Vector3d::UnitZ()) *
-            Eigen::AngleAxisd(msg.pitch, Eigen::Vector3d::UnitY()) *
-            Eigen::AngleAxisd(msg.roll, Eigen::Vector3d::UnitX());
-      } else {
-        q = Eigen::Quaterniond(msg.q1, msg.q2, msg.q3, msg.q4).normalized();
-      }
-      const int64_t fc_us = static_cast<int64_t>(msg.time_boot_ms) * 1000;
-      timesync_.on_fc_timestamp(fc_us, now_us);
-      attitudes_.push_back({fc_us, q});
-      while (attitudes_.size() > 64)
-        attitudes_.pop_front();
+      // The FC clock until TIMESYNC answers (TimesyncEstimator's fallback).
+      timesync_.on_fc_timestamp(static_cast<int64_t>(msg.time_boot_ms) * 1000, now_us);
       ++counters_.attitudes_in;
     }
   });
@@ -77,20 +66,6 @@ std::vector<uint8_t> LinkCore::landing_target(const FrameResult& result, const P
   std::vector<uint8_t> out;
   out.swap(out_);
   return out;
-}
-
-std::optional<Eigen::Quaterniond> LinkCore::attitude_at(int64_t companion_us,
-                                                        int64_t now_us) const {
-  const auto fc_us = timesync_.to_fc_us(companion_us, now_us);
-  if (!fc_us || attitudes_.empty()) return std::nullopt;
-  const AttitudeSample* best = nullptr;
-  for (const auto& a : attitudes_) {
-    if (!best || std::llabs(a.fc_time_us - *fc_us) < std::llabs(best->fc_time_us - *fc_us)) {
-      best = &a;
-    }
-  }
-  if (std::llabs(best->fc_time_us - *fc_us) > 50000) return std::nullopt;
-  return best->q;
 }
 
 bool LinkCore::fc_alive(int64_t now_us) const {

@@ -83,6 +83,14 @@ std::optional<NavState> NavHistory::at(int64_t fc_time_us, int64_t max_gap_us) c
   return s;
 }
 
+std::optional<Eigen::Quaterniond> NavHistory::attitude_at(int64_t fc_time_us,
+                                                          int64_t max_gap_us) const {
+  double w = 0.0;
+  const auto q = bracket(attitudes_, fc_time_us, max_gap_us, &w);
+  if (!q) return std::nullopt;
+  return q->first->q.slerp(w, q->second->q).normalized();
+}
+
 std::optional<NavState> NavHistory::newest() const {
   if (positions_.empty() || attitudes_.empty()) return std::nullopt;
   NavState s;

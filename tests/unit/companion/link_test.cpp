@@ -209,7 +209,7 @@ TEST(LinkCore, HeartbeatAtOneHertzAsOnboardController) {
   EXPECT_FALSE(link.fc_alive(3000000));
 }
 
-TEST(LinkCore, AttitudeNearestToCaptureTime) {
+TEST(LinkCore, AttitudeMessagesGiveTheFcClockBeforeTimesync) {
   LinkCore link;
   mav::Encoder fc(1, 1);
   uint8_t buf[mav::kMaxFrameLength];
@@ -226,9 +226,12 @@ TEST(LinkCore, AttitudeNearestToCaptureTime) {
     n = fc.encode(a, buf, sizeof buf);
     link.on_bytes(buf, n, 20000 + 10000 * i);  // fallback clock from these
   }
-  const auto q = link.attitude_at(50000, 70000);
-  ASSERT_TRUE(q.has_value());
-  EXPECT_GT(std::abs(Eigen::AngleAxisd(*q).angle()), 0.0);
+  // No TIMESYNC yet: the FC's boot time 100 ms arrived at 20 ms here, each
+  // stamped fallback_lag_us before it arrived.
+  const auto fc_us = link.timesync().to_fc_us(50000, 70000);
+  ASSERT_TRUE(fc_us.has_value());
+  EXPECT_EQ(link.timesync().estimate(70000).source, ClockSource::kFallback);
+  EXPECT_EQ(*fc_us, 50000 + 80000 + TimesyncConfig{}.fallback_lag_us);
   EXPECT_EQ(link.counters().attitudes_in, 5);
 }
 

@@ -56,6 +56,22 @@ TEST_F(NavHistoryTest, NothingFarFromEverySampleAndOldSamplesAreDropped) {
   EXPECT_EQ(nav_.newest()->fc_time_us, 1'500'000);
 }
 
+// A landing without a mission uses the attitude alone: no position needed.
+TEST_F(NavHistoryTest, AttitudeAloneBetweenItsSamples) {
+  for (uint32_t i = 0; i < 3; ++i) {
+    mav::Attitude a;
+    a.time_boot_ms = 100 + 20 * i;
+    a.yaw = 0.1F * static_cast<float>(i);
+    send(a);
+  }
+  EXPECT_FALSE(nav_.at(110'000, 50'000).has_value());  // no position
+  const auto q = nav_.attitude_at(110'000, 50'000);
+  ASSERT_TRUE(q.has_value());
+  const Eigen::Vector3d x = *q * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(std::atan2(x.y(), x.x()), 0.05, 1e-4);  // halfway from 0 to 0.1 rad
+  EXPECT_FALSE(nav_.attitude_at(300'000, 50'000).has_value());
+}
+
 TEST_F(NavHistoryTest, AnFcRebootStartsAFreshHistory) {
   sample(90'000, 5.0F, 0.0F);
   sample(200, 0.5F, 0.0F);  // time went backwards

@@ -3,14 +3,14 @@
 // Bytes from the flight controller go in with their receive time; bytes to
 // send come out. It answers and sends TIMESYNC, sends HEARTBEAT at 1 Hz as
 // an onboard controller (component 191, MAV_TYPE_ONBOARD_CONTROLLER,
-// MAV_AUTOPILOT_INVALID), keeps the FC's recent attitudes (ATTITUDE,
-// ATTITUDE_QUATERNION) to hint the pose solver at capture time, and encodes
-// LANDING_TARGET stamped in the FC clock. The serial adapter and the HIL
+// MAV_AUTOPILOT_INVALID), takes the FC's clock from its timestamped messages
+// (ATTITUDE, ATTITUDE_QUATERNION) until TIMESYNC answers, and encodes
+// LANDING_TARGET stamped in the FC clock. The FC's attitude at a capture
+// time is NavHistory's (companion/service). The serial adapter and the HIL
 // lockstep both drive this same object.
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <vector>
 
@@ -51,10 +51,6 @@ class LinkCore {
   std::vector<uint8_t> landing_target(const FrameResult& result, const PadLayout& pad,
                                       int64_t now_us);
 
-  // The FC attitude (world_from_body, NED from FRD) nearest in time to a
-  // companion capture time, if one within 50 ms is known and synced.
-  std::optional<Eigen::Quaterniond> attitude_at(int64_t companion_us, int64_t now_us) const;
-
   bool fc_alive(int64_t now_us) const;
   const TimesyncEstimator& timesync() const { return timesync_; }
   const LinkCounters& counters() const { return counters_; }
@@ -77,11 +73,6 @@ class LinkCore {
   std::vector<uint8_t> out_;
   std::optional<int64_t> next_heartbeat_us_;
   std::optional<int64_t> last_fc_heartbeat_us_;
-  struct AttitudeSample {
-    int64_t fc_time_us;
-    Eigen::Quaterniond q;
-  };
-  std::deque<AttitudeSample> attitudes_;
   LinkCounters counters_;
 };
 

@@ -34,6 +34,9 @@ class NavHistory {
   void on_frame(const mav::Frame& frame);
 
   std::optional<NavState> at(int64_t fc_time_us, int64_t max_gap_us) const;
+  // The attitude alone (no position needed): what a landing without a
+  // mission hints the pose solver with.
+  std::optional<Eigen::Quaterniond> attitude_at(int64_t fc_time_us, int64_t max_gap_us) const;
   std::optional<NavState> newest() const;
 
   long positions_in() const { return positions_in_; }
