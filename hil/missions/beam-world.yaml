@@ -20,3 +20,8 @@ pads:
 # hil/MISSIONS.md) and the conditions' GPS-grade
 # horizontal bias of 1 m.
 navigation: {pos_v_sigma_m: 0.05}
+# Each companion's calibration is off the rendering camera's as a checkerboard
+# calibration of a webcam is (1-sigma): focal length 0.5 %, principal point
+# 2 px per axis, drawn per run and vehicle (truth.json: focal_error_pct,
+# centre_error_px).
+camera_error: {focal_sigma_pct: 0.5, centre_sigma_px: 2.0}

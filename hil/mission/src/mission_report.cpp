@@ -112,6 +112,8 @@ nlohmann::json to_json(const MissionRunResult& r) {
                   {"at_rest", v.at_rest},
                   {"max_tilt_deg", v.max_tilt_deg},
                   {"restarts", v.restarts},
+                  {"focal_error_pct", v.focal_error_pct},
+                  {"centre_error_px", v.centre_error_px},
                   {"locations", locs}});
   }
   j["vehicles"] = vs;
@@ -152,6 +154,8 @@ companion::Expected<MissionRunResult> run_from_json(const nlohmann::json& j) {
       o.at_rest = v.at("at_rest").get<bool>();
       o.max_tilt_deg = v.at("max_tilt_deg").get<double>();
       o.restarts = v.at("restarts").get<int>();
+      o.focal_error_pct = v.value("focal_error_pct", 0.0);  // absent before camera_error
+      o.centre_error_px = v.value("centre_error_px", 0.0);
       for (const nlohmann::json& l : v.at("locations")) {
         LocationTruth t;
         t.name = l.at("name").get<std::string>();
@@ -195,7 +199,10 @@ nlohmann::json to_json(const WorldConfig& w) {
             {"yaw_deg", w.structure.yaw_rad * 180 / M_PI},
             {"length_m", w.structure.length_m},
             {"width_m", w.structure.width_m}}},
-          {"pads", pads}};
+          {"pads", pads},
+          {"camera_error",
+           {{"focal_sigma_pct", w.camera_error.focal_sigma_pct},
+            {"centre_sigma_px", w.camera_error.centre_sigma_px}}}};
 }
 
 bool MissionCampaignSummary::pass() const {

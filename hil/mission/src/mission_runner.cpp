@@ -16,6 +16,7 @@ namespace perch::hil {
 namespace {
 
 constexpr uint64_t kFrameStream = 201;
+constexpr uint64_t kCalibrationStream = 301;
 constexpr double kRad = 180.0 / M_PI;
 
 double thread_cpu_s() {
@@ -36,6 +37,23 @@ companion::CameraMount camera_mount(const sim::Airframe& a) {
   m.lever_arm_body_m = a.camera_pos_body_m;
   m.source = "hil airframe " + a.name;
   return m;
+}
+
+// The calibration vehicle `index`'s companion believes in: the renderer's
+// own, or one off by the world's camera_error (a draw per run and vehicle).
+companion::Calibration companion_calibration(const companion::Calibration& truth,
+                                             const CameraError& error, uint64_t seed,
+                                             size_t index) {
+  if (!error.any()) return truth;
+  sim::Rng rng(seed, kCalibrationStream + index);
+  companion::Calibration c = truth;
+  const double scale = 1.0 + error.focal_sigma_pct * 0.01 * rng.normal();
+  c.fx_px *= scale;
+  c.fy_px *= scale;
+  c.cx_px += error.centre_sigma_px * rng.normal();
+  c.cy_px += error.centre_sigma_px * rng.normal();
+  c.source = truth.source + " (off by the world's camera_error)";
+  return c;
 }
 
 // One vehicle with its companion and the lines between them.
@@ -187,7 +205,9 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
     s->vehicle = &world.vehicle(i);
     s->clock_offset_us = 1'000'000 * static_cast<int64_t>(i + 1) + 12'345;
     auto cfg = companion::load_mission_companion_config(
-        opt.fleet_file, s->name, *calib, camera_mount(s->vehicle->sim().config().airframe));
+        opt.fleet_file, s->name,
+        companion_calibration(*calib, world_cfg.camera_error, result.seed, i),
+        camera_mount(s->vehicle->sim().config().airframe));
     if (!cfg) return companion::make_error(cfg.error());
     s->config = std::move(cfg).value();
     s->log_path = opt.out_dir + "/" + s->name + ".jsonl";
@@ -205,6 +225,9 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
       if (!s->frames_file) return companion::make_error(path + ": cannot write the frame log");
     }
     s->outcome.name = s->name;
+    s->outcome.focal_error_pct = (s->config.calib.fx_px / calib->fx_px - 1.0) * 100.0;
+    s->outcome.centre_error_px =
+        std::hypot(s->config.calib.cx_px - calib->cx_px, s->config.calib.cy_px - calib->cy_px);
     for (const mission::Location& l : s->config.vehicle.config.locations) {
       LocationTruth lt;
       lt.name = l.name;

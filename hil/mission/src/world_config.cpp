@@ -156,7 +156,8 @@ companion::Expected<WorldConfig> parse_world(const std::string& yaml_text, const
     return companion::make_error(file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) return companion::make_error(file + ": expected a mapping at the top");
-  rd.only(root, "", {"name", "conditions", "structure", "pads", "occlusions", "navigation"});
+  rd.only(root, "",
+          {"name", "conditions", "structure", "pads", "occlusions", "navigation", "camera_error"});
 
   WorldConfig w;
   w.file = file;
@@ -251,6 +252,18 @@ companion::Expected<WorldConfig> parse_world(const std::string& yaml_text, const
       if (nav["pos_v_sigma_m"])
         w.navigation.pos_v_sigma_m =
             rd.number(nav, "pos_v_sigma_m", "navigation.", true, 0.3, 0, 10);
+    }
+  }
+
+  if (const YAML::Node cam = root["camera_error"]) {
+    if (rd.require_map(cam, root, "camera_error")) {
+      rd.only(cam, "camera_error.", {"focal_sigma_pct", "centre_sigma_px"});
+      if (cam["focal_sigma_pct"])
+        w.camera_error.focal_sigma_pct =
+            rd.number(cam, "focal_sigma_pct", "camera_error.", true, 0, 0, 5);
+      if (cam["centre_sigma_px"])
+        w.camera_error.centre_sigma_px =
+            rd.number(cam, "centre_sigma_px", "camera_error.", true, 0, 0, 20);
     }
   }
 

@@ -5,6 +5,8 @@
 // failure paths of issue 6; each runs in seconds of CPU.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -105,6 +107,34 @@ TEST(HilMission, ShortMissionLandsOnTheBeam) {
   const auto j = nlohmann::json::parse(modal.str());
   EXPECT_EQ(j.value("event", ""), "landed");
   EXPECT_EQ(j.value("location", 0), 1);
+}
+
+// The companion's calibration off the rendering camera's (1 % focal, 3 px
+// principal point, 1-sigma): the landing still within 5 cm.
+TEST(HilMission, ShortMissionLandsWithAnImperfectCalibration) {
+  auto w = load_world_file(data("test-world.yaml"));
+  ASSERT_TRUE(w.ok()) << w.error();
+  w->camera_error.focal_sigma_pct = 1.0;
+  w->camera_error.centre_sigma_px = 3.0;
+  MissionRunOptions opt;
+  opt.fleet_file = data("test-rt.yaml");
+  opt.out_dir = scratch("calibration-error");
+  opt.seed = 3;
+  opt.sim_limit_s = 240;
+  auto r = run_mission(*w, opt);
+  ASSERT_TRUE(r.ok()) << r.error();
+  const Flown f{r.value(), opt.out_dir};
+  expect_safe_and_done(f);
+  // The companion did fly with another calibration than the renderer's.
+  const VehicleOutcome& v = f.result.vehicles.at(0);
+  EXPECT_GT(std::abs(v.focal_error_pct) + v.centre_error_px, 0.1);
+  EXPECT_LT(std::abs(v.focal_error_pct), 5.0);
+  const LocationTruth& l1 = v.locations.at(0);
+  EXPECT_EQ(l1.result, "landed");
+  ASSERT_TRUE(l1.landing_error_m);
+  EXPECT_LT(*l1.landing_error_m, 0.05);
+  std::printf("calibration off by %.2f %% focal, %.2f px centre: landing error %.1f cm\n",
+              v.focal_error_pct, v.centre_error_px, *l1.landing_error_m * 100);
 }
 
 // After a landing the flight controller re-homes at arming (as ArduCopter
@@ -243,7 +273,7 @@ TEST(HilMissionCommand, FirstRunFliesThatRunWithItsFrameLog) {
 TEST(HilMissionWorld, FileErrorsNameFileLineAndKey) {
   const auto w = parse_world(
       "name: x\nconditions: nowhere.yaml\nstructure: {origin_ned_m: [0, 0], length_m: -1, "
-      "width_m: 0.3, colour: red}\npads: []\n",
+      "width_m: 0.3, colour: red}\npads: []\ncamera_error: {focal_sigma_pct: 9, skew: 1}\n",
       "w.yaml", ".");
   ASSERT_FALSE(w.ok());
   EXPECT_NE(w.error().find("w.yaml:2: conditions:"), std::string::npos) << w.error();
@@ -252,6 +282,9 @@ TEST(HilMissionWorld, FileErrorsNameFileLineAndKey) {
   EXPECT_NE(w.error().find("structure.length_m: -1 is outside"), std::string::npos);
   EXPECT_NE(w.error().find("structure.colour: unknown key"), std::string::npos);
   EXPECT_NE(w.error().find("pads: expected a list of pads"), std::string::npos);
+  EXPECT_NE(w.error().find("camera_error.focal_sigma_pct: 9 is outside"), std::string::npos)
+      << w.error();
+  EXPECT_NE(w.error().find("camera_error.skew: unknown key"), std::string::npos);
 }
 
 TEST(HilMissionWorld, TerrainPutsTheBeamUnderEachVehiclesOwnFrame) {

@@ -95,6 +95,9 @@ struct VehicleOutcome {
   bool at_rest = false;     // disarmed on its feet at the end
   double max_tilt_deg = 0;  // worst attitude, a crash shows here
   int restarts = 0;
+  // The companion's calibration against the rendering camera's (world
+  // camera_error): focal length error, %, and principal point offset, px.
+  double focal_error_pct = 0, centre_error_px = 0;
   std::vector<LocationTruth> locations;
   mission::MissionSummary summary;  // the companion's own
 };

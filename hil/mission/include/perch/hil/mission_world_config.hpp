@@ -58,6 +58,17 @@ struct NavOverride {
   std::optional<double> pos_h_sigma_m, pos_v_sigma_m;
 };
 
+/// How far each companion's camera calibration is from the camera that
+/// renders its frames (an imperfect calibration): per vehicle and run, the
+/// focal lengths scale by 1 + N(0, focal_sigma_pct %) and the principal
+/// point moves by N(0, centre_sigma_px) on each axis. 0: the companion has
+/// the renderer's own calibration.
+struct CameraError {
+  double focal_sigma_pct = 0.0;
+  double centre_sigma_px = 0.0;
+  bool any() const { return focal_sigma_pct > 0.0 || centre_sigma_px > 0.0; }
+};
+
 struct WorldConfig {
   std::string name;
   std::string file;
@@ -67,6 +78,7 @@ struct WorldConfig {
   std::vector<WorldPad> pads;
   std::vector<Occlusion> occlusions;
   NavOverride navigation;
+  CameraError camera_error;
 
   const WorldPad* find_pad(const std::string& name) const;
 };
