@@ -51,6 +51,18 @@ if(PERCH_BARE_METAL)
   return()
 endif()
 
+# Hosted builds do not fuse a*b+c into one rounding (-ffp-contract=off), so a
+# replay, a campaign seed or a test fixture gives the same bytes on an arm64
+# companion computer as on an x86-64 desktop: GCC fuses on aarch64 by default
+# (the firmware replay fixture then differed in the sixth digit of the NIS).
+# The x86-64 baseline has no FMA, so there the flag would change nothing and
+# is left out. Bare-metal builds keep contraction: on Cortex-M4F/M7 VFMA is
+# smaller and faster, and nothing there is compared with a desktop fixture
+# byte for byte.
+if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i[3-6]86)$")
+  add_compile_options(-ffp-contract=off)
+endif()
+
 enable_testing()
 include(PerchTesting)
 include(PerchComponents)

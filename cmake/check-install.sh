@@ -5,7 +5,8 @@
 #      unit and the firmware package is where packaging/CMakeLists.txt says
 #   2. a tiny project configured against it with find_package(perch_fw),
 #      built and run
-#   3. the installed programs answer --version with the project's version
+#   3. the installed programs answer --version with the project's version,
+#      and --help with status 0; each has its manual page (man1)
 #   4. the installed camera I/O module reads a frame for the installed
 #      perch-companion (a pad printed by the installed perch-pad), and the
 #      program looks for the module where the install put it
@@ -76,6 +77,17 @@ for p in perch-companion perch-mission perch-mav perch-pad perch-modal perch-rep
   [ "$got" = "$p $version" ] || { echo "FAIL: $p --version: '$got'"; exit 1; }
 done
 echo "--version: 6 programs say $version"
+# ... and --help (status 0, on stdout or stderr), which is also their
+# installed manual page: the page must hold the help's first line.
+for p in perch-companion perch-mission perch-mav perch-pad perch-modal perch-replay; do
+  help=$("$prefix/bin/$p" --help 2>&1) || { echo "FAIL: $p --help exited $?"; exit 1; }
+  page="$prefix/share/man/man1/$p.1.gz"
+  [ -f "$page" ] || { echo "FAIL: no manual page $page"; exit 1; }
+  first=$(printf '%s\n' "$help" | head -n 1)
+  gzip -dc "$page" | grep -qF -- "$first" ||
+    { echo "FAIL: $page lacks '$first'"; exit 1; }
+done
+echo "--help: 6 programs answer, each with its manual page"
 
 # 4. The camera I/O module from the install tree: the installed perch-pad's
 # PNG (perch's own writer), placed in a 640x480 gray frame (PGM), read by the

@@ -48,6 +48,37 @@ if(TARGET perch_camera_io)
   install(TARGETS perch_camera_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/perch
           COMPONENT companion)
 endif()
+# A manual page per program, written at build time from its --help
+# (cmake/manpage.cmake); a cross build runs the program through its emulator.
+set(perch_man_summary_perch-companion "precision-landing companion: detect, run, mission, doctor")
+set(perch_man_summary_perch-mission "check sensor deployment mission files")
+set(perch_man_summary_perch-mav "dump, encode and sign MAVLink frames; make signing keys")
+set(perch_man_summary_perch-pad "check and print AprilTag landing pads at true scale")
+set(perch_man_summary_perch-modal "modal identification and sensor layout planning from beam records")
+set(perch_man_summary_perch-replay "replay a flight log through the precision-landing filter")
+set(perch_man_pages)
+foreach(t ${companion_programs} ${tool_programs})
+  if(NOT TARGET ${t})
+    continue()
+  endif()
+  set(page ${CMAKE_CURRENT_BINARY_DIR}/man/${t}.1.gz)
+  add_custom_command(OUTPUT ${page}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${t}> -DNAME=${t}
+            "-DSUMMARY=${perch_man_summary_${t}}" -DVERSION=${PROJECT_VERSION}
+            "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT=${page}
+            -P ${PERCH_SOURCE_DIR}/cmake/manpage.cmake
+    DEPENDS ${t} ${PERCH_SOURCE_DIR}/cmake/manpage.cmake
+    COMMENT "manual page ${t}.1" VERBATIM)
+  list(APPEND perch_man_pages ${page})
+  if(t IN_LIST companion_programs)
+    set(component companion)
+  else()
+    set(component tools)
+  endif()
+  install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT ${component})
+endforeach()
+add_custom_target(perch_man_pages ALL DEPENDS ${perch_man_pages})
+
 # perch-modal calls the plot script next to itself.
 install(PROGRAMS ${PERCH_SOURCE_DIR}/companion/modal/scripts/plot_modal.py
         DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME perch-modal-plot.py COMPONENT tools)

@@ -88,7 +88,10 @@ int main(int argc, char** argv) {
   if (cmd == "run") return perch::companion::run_command(argc, argv);
   if (cmd == "mission") return perch::companion::mission_command(argc, argv);
   if (cmd == "ardupilot-params") return perch::companion::ardupilot_params_command(argc, argv);
-  std::cerr
+  // Asked for, the usage goes to stdout with status 0; otherwise it is an
+  // error (stderr, status 2).
+  const bool asked = cmd == "--help" || cmd == "-h";
+  (asked ? std::cout : std::cerr)
       << "usage: perch-companion detect --calib C --pad P (--images DIR | --video F | "
          "--camera DEV) [options]\n"
          "       perch-companion run --serial DEV [--baud 921600] --camera SRC --calib C "
@@ -102,5 +105,5 @@ int main(int argc, char** argv) {
          "       perch-companion ardupilot-params [--mount FILE] [--latency-hold-ms 80] "
          "[--baud 921600] [--serial-port 2]\n"
          "       perch-companion --version\n";
-  return 2;
+  return asked ? 0 : 2;
 }

@@ -17,11 +17,14 @@ using namespace perch::companion;
 
 namespace {
 
-int usage() {
-  std::cerr << "usage: perch-pad check [--pad P] [--calib C] [--mount M] [--max-height-m H]"
-               " [--min-tag-px N]\n"
-               "       perch-pad render [--pad P] [--dpi 300] -o pad.png|pad.pdf\n";
-  return 2;
+// Asked for (--help), the usage goes to stdout with status 0; otherwise it
+// is an error (stderr, status 2).
+int usage(bool asked = false) {
+  (asked ? std::cout : std::cerr)
+      << "usage: perch-pad check [--pad P] [--calib C] [--mount M] [--max-height-m H]"
+         " [--min-tag-px N]\n"
+         "       perch-pad render [--pad P] [--dpi 300] -o pad.png|pad.pdf\n";
+  return asked ? 0 : 2;
 }
 
 int fail(const std::string& message) {
@@ -98,6 +101,7 @@ int render(const cli::Args& args) {
 int main(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h") return usage(true);
   // "-o" is accepted as the usual spelling of --o.
   std::vector<char*> rewritten(argv, argv + argc);
   std::string long_o = "--o";

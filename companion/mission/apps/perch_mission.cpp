@@ -61,6 +61,10 @@ void print_plan(const VehicleMission& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("usage: perch-mission check FILE...\n");
+    return 0;
+  }
   if (argc < 3 || std::string(argv[1]) != "check") {
     std::fprintf(stderr, "usage: perch-mission check FILE...\n");
     return 2;

@@ -5,9 +5,4 @@ if(TARGET perch::hil_realtime)
     LIBS perch::hil_realtime nlohmann_json::nlohmann_json
     LABELS hil)
   add_dependencies(perch_hil_realtime_tests perch-hil-land perch-companion)
-
-  perch_add_gtest(perch_hil_clock_tests
-    SOURCES clock_test.cpp
-    LIBS perch::hil_realtime
-    LABELS unit)
 endif()

@@ -35,9 +35,13 @@ inline void paint_tag_like_grid(cv::Mat& img, std::mt19937_64& rng) {
       }
     }
   }
+  // A call's arguments are drawn in statements of their own, in x86-64's
+  // order: the order in which they are evaluated is unspecified (GCC takes
+  // them right to left on x86-64, left to right on aarch64), and the clutter
+  // set must be the same frames on both.
   const double side = 12 + 100 * uni(rng) * uni(rng);
-  const cv::Point2f c(static_cast<float>(img.cols * uni(rng)),
-                      static_cast<float>(img.rows * uni(rng)));
+  const float cy = static_cast<float>(img.rows * uni(rng));
+  const cv::Point2f c(static_cast<float>(img.cols * uni(rng)), cy);
   const double a = 2 * M_PI * uni(rng);
   cv::Point2f src[4] = {{0, 0},
                         {static_cast<float>(patch.cols), 0},
@@ -59,8 +63,10 @@ inline void paint_tag_like_grid(cv::Mat& img, std::mt19937_64& rng) {
 
 inline void paint_clutter(cv::Mat& img, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> uni(0.0, 1.0);
+  // Draws sequenced in x86-64's order, as in paint_tag_like_grid.
   auto pt = [&] {
-    return cv::Point(static_cast<int>(img.cols * uni(rng)), static_cast<int>(img.rows * uni(rng)));
+    const int y = static_cast<int>(img.rows * uni(rng));
+    return cv::Point(static_cast<int>(img.cols * uni(rng)), y);
   };
   auto shade = [&] {
     return cv::Scalar(uni(rng) < 0.5 ? 10 + 40 * uni(rng) : 150 + 90 * uni(rng));
@@ -69,12 +75,17 @@ inline void paint_clutter(cv::Mat& img, std::mt19937_64& rng) {
   for (int i = 0; i < shapes; ++i) {
     const double kind = uni(rng);
     if (kind < 0.25) {
-      cv::rectangle(img, cv::Rect(pt(), pt()), shade(), cv::FILLED);
+      const cv::Scalar colour = shade();
+      const cv::Point b = pt();
+      cv::rectangle(img, cv::Rect(pt(), b), colour, cv::FILLED);
     } else if (kind < 0.4) {
       std::vector<cv::Point> poly{pt(), pt(), pt(), pt()};
       cv::fillConvexPoly(img, poly, shade());
     } else if (kind < 0.55) {
-      cv::line(img, pt(), pt(), shade(), 1 + static_cast<int>(6 * uni(rng)));
+      const int width = 1 + static_cast<int>(6 * uni(rng));
+      const cv::Scalar colour = shade();
+      const cv::Point b = pt();
+      cv::line(img, pt(), b, colour, width);
     } else if (kind < 0.7) {
       const cv::Point o = pt();
       const int cell = 3 + static_cast<int>(20 * uni(rng));
@@ -120,8 +131,8 @@ inline ClutterFrame make_clutter_frame(const DefaultPad& s, const Degradation& d
     const double spread = 0.35 * h;
     t.world_from_tag = Eigen::Isometry3d::Identity();
     t.world_from_tag.rotate(Eigen::AngleAxisd(2 * M_PI * uni(rng), Eigen::Vector3d::UnitZ()));
-    t.world_from_tag.translation() =
-        Eigen::Vector3d(spread * (2 * uni(rng) - 1), spread * (2 * uni(rng) - 1), 0.0);
+    const double ty = spread * (2 * uni(rng) - 1);  // sequenced, y first (x86-64's order)
+    t.world_from_tag.translation() = Eigen::Vector3d(spread * (2 * uni(rng) - 1), ty, 0.0);
     scene.tags.push_back(t);
   }
   const Eigen::Isometry3d cam = render::camera_pose(body, s.mount);

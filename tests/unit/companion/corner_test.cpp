@@ -44,8 +44,14 @@ Bias far_tag_bias(const DetectorConfig& config, double distance_m, int frames, d
     down.lever_arm_body_m.setZero();
     Eigen::Isometry3d cam = render::camera_pose(body, down);
     // Shift the camera so that the tag lands at a random image position.
+    // One draw per statement, y first: the order in which a call's arguments
+    // are evaluated is unspecified (GCC takes them right to left on x86-64,
+    // left to right on aarch64, which drew other frames), and this is
+    // x86-64's order.
+    const double shift_y = 0.2 * uni(rng);
+    const double shift_x = 0.25 * uni(rng);
     const Eigen::Vector3d offset =
-        cam.linear() * Eigen::Vector3d(0.25 * uni(rng), 0.2 * uni(rng), 0.0) * distance_m;
+        cam.linear() * Eigen::Vector3d(shift_x, shift_y, 0.0) * distance_m;
     cam.translation() += offset;
     render::Imaging imaging;
     imaging.defocus_sigma_px = blur_px;

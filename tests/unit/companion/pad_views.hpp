@@ -60,8 +60,12 @@ inline PadView make_view(const companion::PadLayout& pad, const companion::Calib
   Eigen::Isometry3d cam = render::camera_pose(body, mount);
   const companion::PadTag& tag = aim_tag(pad, calib, height_m);
   const double jitter = aim_jitter ? 0.15 * tag.side_m : 0.0;
-  const Eigen::Vector3d aim(tag.centre_pad_m.x() + jitter * (2 * uni(rng) - 1),
-                            tag.centre_pad_m.y() + jitter * (2 * uni(rng) - 1), 0.0);
+  // One draw per statement, y first: the order in which a call's arguments
+  // are evaluated is unspecified (GCC takes them right to left on x86-64,
+  // left to right on aarch64), and this is x86-64's order.
+  const double jitter_y = jitter * (2 * uni(rng) - 1);
+  const double jitter_x = jitter * (2 * uni(rng) - 1);
+  const Eigen::Vector3d aim(tag.centre_pad_m.x() + jitter_x, tag.centre_pad_m.y() + jitter_y, 0.0);
   const Eigen::Vector3d axis = cam.linear().col(2);  // optical axis in NED
   const double d = height_m / axis.z();
   const Eigen::Vector3d cam_pos = aim - d * axis;

@@ -157,7 +157,11 @@ FlipStats fronto_parallel_sweep(double h0, double h1, bool attitude_hint, uint64
     Pipeline pipeline = make_pipeline();  // no previous pose
     std::optional<Eigen::Quaterniond> att;
     if (attitude_hint) {
-      const Eigen::Vector3d e(att_noise(rng), att_noise(rng), att_noise(rng));
+      // One draw per statement, last component first: the order in which a
+      // call's arguments are evaluated is unspecified (GCC takes them right to
+      // left on x86-64, left to right on aarch64), and this is x86-64's order.
+      const double ez = att_noise(rng), ey = att_noise(rng), ex = att_noise(rng);
+      const Eigen::Vector3d e(ex, ey, ez);
       att = Eigen::Quaterniond(view.world_from_body.linear() *
                                Eigen::AngleAxisd(e.norm(), e.normalized()).toRotationMatrix());
     }

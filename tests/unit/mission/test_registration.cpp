@@ -49,11 +49,16 @@ struct Scene {
 
 Isometry3d perturb(const Isometry3d& p, std::mt19937& rng, double rot_rad, double trans_m) {
   std::normal_distribution<double> n(0.0, 1.0);
-  const Vector3d axis(n(rng), n(rng), n(rng));
+  // One draw per statement, last component first: the order in which a call's
+  // arguments are evaluated is unspecified (GCC takes them right to left on
+  // x86-64, left to right on aarch64), and this is x86-64's order.
+  const double az = n(rng), ay = n(rng), ax = n(rng);
+  const Vector3d axis(ax, ay, az);
   Isometry3d d = Isometry3d::Identity();
   d.linear() = AngleAxisd(rot_rad * n(rng), axis.normalized()).toRotationMatrix();
   Isometry3d out = p * d;
-  out.translation() += trans_m * Vector3d(n(rng), n(rng), n(rng));
+  const double tz = n(rng), ty = n(rng), tx = n(rng);  // as above
+  out.translation() += trans_m * Vector3d(tx, ty, tz);
   return out;
 }
 

@@ -22,3 +22,11 @@ perch_add_gtest(perch_fc_ardupilot_tests
 perch_add_gtest(perch_fc_ardupilot_lockstep_tests
   SOURCES fc_ardupilot_lockstep_test.cpp
   LIBS perch::hil_landing)
+
+# The real-time HIL's clock helpers: unit tests (no pty, no companion), so
+# here rather than in tests/hil, which the ASan build leaves out.
+if(TARGET perch::hil_realtime)
+  perch_add_gtest(perch_hil_clock_tests
+    SOURCES hil_clock_test.cpp
+    LIBS perch::hil_realtime)
+endif()
