@@ -41,3 +41,11 @@ add_library(perch_fc_ardupilot STATIC src/ac_precland.cpp)
 add_library(perch::fc_ardupilot ALIAS perch_fc_ardupilot)
 target_link_libraries(perch_fc_ardupilot PUBLIC perch::fc_mavlink)
 perch_target_warnings(perch_fc_ardupilot)
+
+# Either of the two behind one interface, for the HIL hosts (hosted_precland.hpp).
+if(TARGET perch::firmware)
+  add_library(perch_fc_hosted_precland STATIC src/hosted_precland.cpp)
+  add_library(perch::fc_hosted_precland ALIAS perch_fc_hosted_precland)
+  target_link_libraries(perch_fc_hosted_precland PUBLIC perch::fc_precland perch::fc_ardupilot)
+  perch_target_warnings(perch_fc_hosted_precland)
+endif()

@@ -23,8 +23,9 @@ add_library(perch_hil_mission STATIC
 add_library(perch::hil_mission ALIAS perch_hil_mission)
 target_include_directories(perch_hil_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(perch_hil_mission
-  PUBLIC perch::hil_lockstep perch::fc_precland perch::render perch::companion_config
+  PUBLIC perch::hil_lockstep perch::fc_hosted_precland perch::render perch::companion_config
          perch::mission perch::companion_service perch_structure_survey
+         perch::hil_realtime  # stock_ardupilot_setup.hpp (--fc ardupilot)
   PRIVATE perch::util_yaml yaml-cpp nlohmann_json::nlohmann_json)
 perch_target_warnings(perch_hil_mission)
 
@@ -39,7 +40,7 @@ perch_target_warnings(perch_hil_mission_realtime)
 add_executable(perch-hil-mission src/perch_hil_mission.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(perch-hil-mission PRIVATE perch::hil_mission perch::hil_mission_realtime
-                      nlohmann_json::nlohmann_json Threads::Threads)
+                      perch::hil_landing nlohmann_json::nlohmann_json Threads::Threads)
 perch_target_warnings(perch-hil-mission)
 # --realtime starts the perch-companion next to it in bin/.
 if(TARGET perch-companion)

@@ -16,12 +16,13 @@ add_library(perch_hil_realtime STATIC
   src/frame_streamer.cpp
   src/realtime_run.cpp
   src/realtime_json.cpp
+  src/stock_ardupilot_setup.cpp
   src/clock.cpp)
 add_library(perch::hil_realtime ALIAS perch_hil_realtime)
 target_include_directories(perch_hil_realtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(perch_hil_realtime
-  PUBLIC perch::hil_landing perch::fc_precland perch::render perch::companion_camera
-         Threads::Threads
+  PUBLIC perch::hil_landing perch::fc_hosted_precland perch::render perch::companion_camera
+         perch::companion_link Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 perch_target_warnings(perch_hil_realtime)
 

@@ -14,8 +14,7 @@ if(TARGET perch::firmware)  # hil/fc builds perch::fc_precland then
   add_library(perch_hil_landing STATIC src/landing_run.cpp src/campaign.cpp
               src/scenario_params.cpp src/landing_sequence.cpp)
   add_library(perch::hil_landing ALIAS perch_hil_landing)
-  target_link_libraries(perch_hil_landing PUBLIC perch::hil_lockstep perch::fc_precland
-                        perch::fc_ardupilot
+  target_link_libraries(perch_hil_landing PUBLIC perch::hil_lockstep perch::fc_hosted_precland
                         PRIVATE perch::companion_landing_target nlohmann_json::nlohmann_json)
   perch_target_warnings(perch_hil_landing)
 endif()

@@ -238,8 +238,10 @@ const AcEstimate& AcPrecLand::update(const FcInput& nav,
     events_.emplace_back("PrecLand: Target Lost");
     drop();
   }
-  if (entered_land && !est_.acquired())
+  if (entered_land && !est_.acquired()) {
+    ++n_.blind_lands;
     events_.emplace_back("PrecLand: Init Failed, landing normally");
+  }
   if (est_.state != AcTargetState::none) compute_output(rec);
   return est_;
 }

@@ -211,6 +211,7 @@ void MavlinkEndpoint::handle(const mav::Frame& f, uint64_t now_us) {
       send_param(i);
   } else if (auto pr = mav::decode<mav::ParamRequestRead>(f)) {
     if (!for_us(pr->target_system)) return;
+    ++stats_.param_reads_in;
     std::optional<size_t> i;
     if (pr->param_index >= 0 && static_cast<size_t>(pr->param_index) < params_.size())
       i = static_cast<size_t>(pr->param_index);

@@ -114,6 +114,12 @@ nlohmann::json to_json(const MissionRunResult& r) {
                   {"restarts", v.restarts},
                   {"focal_error_pct", v.focal_error_pct},
                   {"centre_error_px", v.centre_error_px},
+                  {"fc", v.fc},
+                  {"fc_precland",
+                   {{"acquisitions", v.fc_acquisitions},
+                    {"init_failures", v.fc_init_failures},
+                    {"losses", v.fc_losses},
+                    {"blind_lands", v.fc_blind_lands}}},
                   {"locations", locs}});
   }
   j["vehicles"] = vs;
@@ -156,6 +162,13 @@ companion::Expected<MissionRunResult> run_from_json(const nlohmann::json& j) {
       o.restarts = v.at("restarts").get<int>();
       o.focal_error_pct = v.value("focal_error_pct", 0.0);  // absent before camera_error
       o.centre_error_px = v.value("centre_error_px", 0.0);
+      o.fc = v.value("fc", std::string("perch"));  // absent before --fc
+      if (const auto p = v.find("fc_precland"); p != v.end() && p->is_object()) {
+        o.fc_acquisitions = p->value("acquisitions", 0U);
+        o.fc_init_failures = p->value("init_failures", 0U);
+        o.fc_losses = p->value("losses", 0U);
+        o.fc_blind_lands = p->value("blind_lands", 0U);
+      }
       for (const nlohmann::json& l : v.at("locations")) {
         LocationTruth t;
         t.name = l.at("name").get<std::string>();

@@ -10,6 +10,7 @@
 
 #include "perch/companion/mission_companion.hpp"
 #include "perch/hil/delay_line.hpp"
+#include "perch/hil/stock_ardupilot_setup.hpp"
 #include "perch/mission/durable_log.hpp"
 #include "perch/sim/rng.hpp"
 
@@ -198,6 +199,16 @@ void give_layout_orders(LayoutStation& station, const std::vector<Slot*>& slots,
 
 }  // namespace
 
+void record_fc_precland(const WorldVehicle& v, VehicleOutcome& o) {
+  o.fc = v.precland().ardupilot() ? "ardupilot" : "perch";
+  if (!v.precland().ardupilot()) return;
+  const fc::AcPrecLandCounters& n = v.precland().ac().counters();
+  o.fc_acquisitions = n.acquisitions;
+  o.fc_init_failures = n.init_failures;
+  o.fc_losses = n.losses;
+  o.fc_blind_lands = n.blind_lands;
+}
+
 companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
                                                   const MissionRunOptions& opt) {
   const auto wall_t0 = std::chrono::steady_clock::now();
@@ -211,9 +222,20 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
     return companion::make_error(mission::format_errors(*errs));
   const auto& vehicles = std::get<std::vector<mission::VehicleMission>>(fleet);
   std::vector<WorldVehicleSpec> specs = to_world_specs(vehicles);
-  for (WorldVehicleSpec& w : specs)
-    w.fc_streams_off = opt.fc_streams_off;
+  for (WorldVehicleSpec& w : specs) {
+    // A stock ArduCopter sends nothing on a companion port until asked.
+    w.fc_streams_off = opt.fc_streams_off || opt.fc == fc::PrecLandKind::ardupilot;
+    w.fc = opt.fc;
+  }
   MissionWorld world(world_cfg, specs, result.seed);
+  // A stock ArduCopter set up as `perch-companion ardupilot-params` says.
+  for (std::size_t i = 0; opt.fc == fc::PrecLandKind::ardupilot && i < world.size(); ++i) {
+    WorldVehicle& v = world.vehicle(i);
+    const auto refused =
+        apply_stock_ardupilot_params(v.params(), v.sim().config().airframe.camera_pos_body_m);
+    if (!refused.empty())
+      return companion::make_error("stock ArduCopter setup: " + refused.front());
+  }
 
   auto calib = companion::load_calibration(companion::default_calibration_path());
   if (!calib) return companion::make_error("calibration: " + calib.error());
@@ -418,6 +440,7 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
   for (Slot* s : slot_ptrs) {
     VehicleOutcome& o = s->outcome;
     o.at_rest = s->vehicle->resting();
+    record_fc_precland(*s->vehicle, o);
     o.battery_end_pct = s->vehicle->sim().sensors().battery.remaining * 100;
     if (!s->companion) continue;
     std::vector<std::optional<float>> errors;

@@ -54,13 +54,14 @@ WorldVehicle::WorldVehicle(const WorldVehicleSpec& spec, const sim::SimConfig& s
                            const fc::FcParams& fc_params)
     : spec_(spec),
       loop_(sim_cfg, fc_params),
-      precland_(sim_cfg.airframe.camera_pos_body_m,
+      precland_(spec.fc, sim_cfg.airframe.camera_pos_body_m,
                 sim::footprint_depth_m(sim_cfg.airframe.contact)),
       endpoint_(loop_.fc(), params_, [&] {
         fc::EndpointConfig e;
         e.mav_type = sim_cfg.airframe.rotors.size() == 8 ? 14 : 2;
         e.battery_cells = sim_cfg.airframe.battery.cells;
         e.battery_capacity_mah = sim_cfg.airframe.battery.capacity_mah;
+        e.perch_version = spec.fc != fc::PrecLandKind::ardupilot;
         if (spec.fc_streams_off) e.stock_companion_port();
         return e;
       }()) {

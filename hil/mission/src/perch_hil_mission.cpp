@@ -5,7 +5,7 @@
 //   perch-hil mission --mission FILE [--world FILE] [--runs N] [--first-run K] [--seed S]
 //       [--jobs J] [--out DIR] [--sim-limit-s T] [--wall-limit-s T]
 //       [--restart VEHICLE[@EVENT]:AT_S[:DOWN_S]] [--supersample K] [--no-plots]
-//       [--frame-log] [--realtime] [--resume]
+//       [--frame-log] [--realtime] [--resume] [--fc perch|ardupilot]
 //   perch-hil mission --mission FILE --report DIR [--report DIR...] [--out DIR]
 //       (summary, table and plots from the run_*/truth.json of earlier runs,
 //       e.g. of a campaign stopped early or split over several processes)
@@ -30,7 +30,7 @@
 #include <thread>
 #include <vector>
 
-
+#include "perch/hil/landing_run.hpp"
 #include "perch/hil/mission_report.hpp"
 #include "perch/hil/mission_runner.hpp"
 #include "perch/hil/realtime_mission.hpp"
@@ -50,6 +50,8 @@ int usage(const char* why) {
       "           [--frame-log]  every frame's solve in run_NNN/VEHICLE.frames.jsonl\n"
       "           [--resume]     go on from the logs a killed run left in --out\n"
       "           [--realtime]   one vehicle, real perch-companion over a pty\n"
+      "           [--fc ardupilot] the FC lands as stock ArduCopter (its precision landing,\n"
+      "                          identity, streams off; --realtime: PLND_* as ardupilot-params)\n"
       "           [--layout-modes 1,2] [--layout-record-s T] [--layout-segment N]\n"
       "                          adaptive_layout missions: the layout station's target modes,\n"
       "                          simulated record per setup (120 s) and Welch segment (2048)\n"
@@ -197,6 +199,10 @@ int main(int argc, char** argv) {
       report_dirs.push_back(value());
     } else if (a == "--realtime") {
       realtime = true;
+    } else if (a == "--fc") {
+      const auto kind = fc_kind_from_string(value());
+      if (!kind) return usage("--fc wants perch or ardupilot");
+      base.fc = *kind;
     } else if (a == "--frame-log") {
       base.frame_log = true;
     } else if (a == "--resume") {

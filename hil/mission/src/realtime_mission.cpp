@@ -12,6 +12,7 @@
 #include "perch/hil/clock.hpp"
 #include "perch/hil/frame_streamer.hpp"
 #include "perch/hil/pty.hpp"
+#include "perch/hil/stock_ardupilot_setup.hpp"
 #include "perch/mission/mission_yaml.hpp"
 #include "perch/sim/rng.hpp"
 
@@ -114,9 +115,17 @@ companion::Expected<MissionRunResult> run_mission_realtime(const WorldConfig& wo
     return make_error(opt.fleet_file + ": --realtime flies one vehicle; the file has " +
                       std::to_string(vehicles.size()));
   const mission::VehicleMission& vm = vehicles.front();
-  MissionWorld world(world_cfg, to_world_specs(vehicles), result.seed);
+  std::vector<WorldVehicleSpec> specs = to_world_specs(vehicles);
+  // A stock ArduCopter sends nothing on a companion port until asked.
+  specs.front().fc = opt.fc;
+  specs.front().fc_streams_off = opt.fc_streams_off || opt.fc == fc::PrecLandKind::ardupilot;
+  MissionWorld world(world_cfg, specs, result.seed);
   WorldVehicle& vehicle = world.vehicle(0);
   const sim::Airframe& airframe = vehicle.sim().config().airframe;
+  if (opt.fc == fc::PrecLandKind::ardupilot) {
+    const auto refused = apply_stock_ardupilot_params(vehicle.params(), airframe.camera_pos_body_m);
+    if (!refused.empty()) return make_error("stock ArduCopter setup: " + refused.front());
+  }
 
   const std::string calib_path = companion::default_calibration_path();
   auto calib = companion::load_calibration(calib_path);
@@ -234,6 +243,7 @@ companion::Expected<MissionRunResult> run_mission_realtime(const WorldConfig& wo
   result.sim_time_s = world.time_us() * 1e-6;
   result.frames_rendered = camera.stats().sent;
   outcome.at_rest = vehicle.resting();
+  record_fc_precland(vehicle, outcome);
   outcome.battery_end_pct = vehicle.sim().sensors().battery.remaining * 100;
   read_summary(log_path, outcome);
   result.finished = !result.hang && outcome.finished && child->exit_status() >= 0;

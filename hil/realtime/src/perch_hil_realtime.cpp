@@ -11,6 +11,7 @@
 #include <iostream>
 #include <string>
 
+#include "perch/hil/landing_run.hpp"
 #include "perch/hil/realtime_run.hpp"
 #include "signing_key_file.hpp"
 
@@ -23,14 +24,17 @@ constexpr const char* kUsage =
     "NAME=VALUE]...\n"
     "         [--companion PATH] [--calib C] [--pad P] [--work-dir DIR] [--json FILE] [--quiet]\n"
     "         [--fc-streams-off] [--fc-signing-key FILE] [--signing-key FILE]\n"
-    "         [--accept-unsigned LIST] [--companion-wait-s S]\n"
+    "         [--accept-unsigned LIST] [--companion-wait-s S] [--fc perch|ardupilot]\n"
     "One landing in real time: this process is the simulated flight controller on a pty\n"
     "master; perch-companion runs on the slave and gets rendered frames over a UNIX socket.\n"
     "Prints the landing and yaw error and a summary JSON on stdout; exit 0 when it landed\n"
     "within --tolerance-m (default 0.10), 1 otherwise, 2 on bad arguments or setup errors\n"
     "or when no companion HEARTBEAT was accepted within --companion-wait-s (default 10).\n"
     "Signing: --fc-signing-key makes the FC sign and verify as ArduPilot with a stored key;\n"
-    "--signing-key and --accept-unsigned are passed to perch-companion run.\n";
+    "--signing-key and --accept-unsigned are passed to perch-companion run.\n"
+    "--fc ardupilot: LAND flies stock ArduCopter's precision landing (fused on arrival\n"
+    "minus PLND_LAG, acquired after 2 s of updates, no yaw alignment), the FC identifies as\n"
+    "a stock ArduPilot and starts with every stream off; default perch (the firmware library).\n";
 
 std::string self_dir() {
   std::error_code ec;
@@ -84,6 +88,13 @@ int main(int argc, char** argv) {
       json_path = v;
     } else if (a == "--work-dir") {
       work_dir = v;
+    } else if (a == "--fc") {
+      const auto kind = fc_kind_from_string(v);
+      if (!kind) {
+        std::cerr << "perch-hil-land: --fc wants perch or ardupilot, got '" << v << "'\n";
+        return 2;
+      }
+      opt.fc = *kind;
     } else if (a == "--companion") {
       opt.companion_path = v;
     } else if (a == "--calib") {

@@ -34,6 +34,12 @@ std::string to_json(const Scenario& s, const RealtimeResult& r) {
   j["est_rmse_m"] = finite_or_zero(r.est_rmse_m);
   j["time_to_land_s"] = {{"p50", r.time_to_land_s}};
   j["final_target_state"] = r.final_target_state;
+  j["fc"] = r.fc;
+  if (r.fc == "ardupilot")
+    j["ardupilot_precland"] = {{"acquisitions", r.ac_acquisitions},
+                               {"init_failures", r.ac_init_failures},
+                               {"losses", r.ac_losses},
+                               {"blind_lands", r.ac_blind_lands}};
   j["landing_targets_in"] = r.landing_targets_in;
   j["fused"] = r.fused;
   j["rejected"] = r.rejected;
@@ -43,7 +49,8 @@ std::string to_json(const Scenario& s, const RealtimeResult& r) {
                     {"bad_signatures", r.fc_bad_signatures},
                     {"unsigned_refused", r.fc_unsigned_refused},
                     {"replayed_timestamps", r.fc_replayed},
-                    {"old_timestamps", r.fc_old_timestamps}};
+                    {"old_timestamps", r.fc_old_timestamps},
+                    {"param_reads", r.fc_param_reads}};
   if (!r.failure.empty()) j["failure"] = r.failure;
   j["frames"] = {{"sent", r.frames_sent},
                  {"dropped_by_scenario", r.frames_dropped},

@@ -7,8 +7,8 @@
 #include "perch/companion/frame_channel.hpp"
 #include "perch/companion/frame_source.hpp"
 #include "perch/companion/mount.hpp"
+#include "perch/fc/hosted_precland.hpp"
 #include "perch/fc/mavlink_endpoint.hpp"
-#include "perch/fc/precland_host.hpp"
 #include "perch/hil/child_process.hpp"
 #include "perch/hil/clock.hpp"
 #include "perch/hil/closed_loop.hpp"
@@ -17,6 +17,7 @@
 #include "perch/hil/pty.hpp"
 #include "perch/hil/scenario_params.hpp"
 #include "perch/hil/scenario_setup.hpp"
+#include "perch/hil/stock_ardupilot_setup.hpp"
 #include "perch/render/renderer.hpp"
 
 namespace perch::hil {
@@ -65,10 +66,16 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
 
   fc::ParamStore params;
   params.add(fc.param_source());
-  fc::PrecLandHost precland(cfg.airframe.camera_pos_body_m,
-                            sim::footprint_depth_m(cfg.airframe.contact));
+  // perch's firmware library, or stock ArduCopter's precision landing
+  // (hosted_precland.hpp: the lockstep `--fc ardupilot`'s, the same code).
+  fc::HostedPrecLand precland(opt.fc, cfg.airframe.camera_pos_body_m,
+                              sim::footprint_depth_m(cfg.airframe.contact));
   params.add(precland.param_source());
-  if (const auto errors = apply_scenario_params(s, params); !errors.empty())
+  if (precland.ardupilot())
+    if (const auto refused = apply_stock_ardupilot_params(params, cfg.airframe.camera_pos_body_m);
+        !refused.empty())
+      return make_error("stock ArduCopter setup: " + refused.front());
+  if (const auto errors = apply_scenario_params(s, params, opt.fc); !errors.empty())
     return make_error(errors.front().to_string());
   for (const auto& [name, value] : opt.params) {
     const fc::ParamSetResult pr = params.set(name, value);
@@ -79,7 +86,11 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
   fc::EndpointConfig ecfg;
   ecfg.mav_type = cfg.airframe.rotors.size() == 8 ? 14 : 2;
   ecfg.battery_cells = cfg.airframe.battery.cells;
-  if (opt.fc_streams_off) ecfg.stock_companion_port();
+  // Stock ArduCopter: no "perchhil" in AUTOPILOT_VERSION (the companion
+  // takes it for an ArduPilot that fuses on arrival) and, as on its
+  // companion port, no telemetry until the companion asks.
+  ecfg.perch_version = !precland.ardupilot();
+  if (opt.fc_streams_off || precland.ardupilot()) ecfg.stock_companion_port();
   if (opt.fc_signing_key) {
     fc::EndpointConfig::Signing sig;
     sig.key = *opt.fc_signing_key;
@@ -186,7 +197,7 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
     const fc::FcInput in = to_fc_input(sim.sensors(), std::nullopt);
     const std::vector<double> u = fc.update(in);
     const auto targets = endpoint.take_landing_targets();
-    const fw::PrecLandOutput& pl = precland.step(fc, targets);
+    const fc::PrecLandTick& pl = precland.step(fc, targets);
     const sim::BatteryState& b = sim.sensors().battery;
     endpoint.tick(now, {b.voltage_v, b.current_a, b.consumed_mah, b.remaining});
     const std::vector<uint8_t> out = endpoint.take_output();
@@ -194,13 +205,13 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
     to_companion.pop_due(now, tx);
     pty.value().write_backlog(tx);
     r.landing_targets_in += targets.size();
-    for (const fw::ObserveResult& o : precland.last_results())
-      (o.fused() ? r.fused : r.rejected)++;
+    r.fused += pl.fused;
+    r.rejected += pl.rejected;
 
     const double t = now * 1e-6;
     const auto& tb = sim.truth().body;
     const Eigen::Vector2d truth_rel = pad.head<2>() - tb.pos_ned_m.head<2>();
-    const Eigen::Vector2d est(pl.estimate.pos_rel_ne_m.x, pl.estimate.pos_rel_ne_m.y);
+    const PadEstimate est{pl.est_valid, pl.est_pos_rel_ne_m};
     if (!settling) {
       if (seq.phase() == Phase::idle) {
         // The companion must be up (heartbeating) before the flight starts.
@@ -209,18 +220,18 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
         else if (t > opt.companion_wait_s)
           silent_companion = true;
       }
-      seq.update(t, fc, in, pl, tb.pos_ned_m, sim.truth().touchdown_time_us);
+      seq.update(t, fc, in, est, tb.pos_ned_m, sim.truth().touchdown_time_us);
       if (seq.phase() == Phase::land && opt.kill_companion_after_land_s >= 0 &&
           !r.companion_killed && seq.time_in_land_s(t) >= opt.kill_companion_after_land_s) {
         child->kill_now();
         r.companion_killed = true;
       }
       if (opt.status && r.ticks % 40 == 0)
-        opt.status(
-            {t, LandingSequence::to_string(seq.phase()), fc::to_string(fc.status().mode).data(),
-             pad.z() - tb.pos_ned_m.z(), truth_rel.norm(), pl.estimate.valid,
-             pl.estimate.valid ? (est - truth_rel).norm() : 0.0, fw::to_string(pl.setpoints.state),
-             r.fused, std::max<int64_t>(late_us, 0) * 1e-3});
+        opt.status({t, LandingSequence::to_string(seq.phase()),
+                    fc::to_string(fc.status().mode).data(), pad.z() - tb.pos_ned_m.z(),
+                    truth_rel.norm(), pl.est_valid,
+                    pl.est_valid ? (est.pos_rel_ne_m - truth_rel).norm() : 0.0, pl.state.data(),
+                    r.fused, std::max<int64_t>(late_us, 0) * 1e-3});
     }
     sim.step(u);
     ++r.ticks;
@@ -302,7 +313,16 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
   r.within_tolerance = r.landed && r.landing_error_m <= opt.tolerance_m;
   r.yaw_error_deg = wrap_deg(yaw_of(tb.q_ned_body) * 180 / M_PI - s.pad.yaw_deg);
   r.est_rmse_m = seq.est_rmse_m();
-  r.final_target_state = fw::to_string(precland.output().setpoints.state);
+  r.final_target_state = precland.final_state();
+  r.fc = precland.ardupilot() ? "ardupilot" : "perch";
+  r.fc_param_reads = endpoint.stats().param_reads_in;
+  if (precland.ardupilot()) {
+    const fc::AcPrecLandCounters& n = precland.ac().counters();
+    r.ac_acquisitions = n.acquisitions;
+    r.ac_init_failures = n.init_failures;
+    r.ac_losses = n.losses;
+    r.ac_blind_lands = n.blind_lands;
+  }
   const FrameStreamStats cs = camera.stats();
   r.frames_sent = cs.sent;
   r.frames_skipped_busy = cs.skipped_busy;

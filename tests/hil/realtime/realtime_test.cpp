@@ -294,5 +294,49 @@ TEST(RealtimeSigning, AcceptUnsignedLetsOnlyTheListedMessageThrough) {
   EXPECT_EQ(c.authenticated, 0) << log;
 }
 
+// Stock ArduCopter over the pty (--fc ardupilot): LAND flies ArduCopter's
+// precision landing (hil/fc ac_precland.hpp: fused on arrival minus PLND_LAG,
+// acquired after 2 s of updates), the FC identifies as a stock ArduPilot with
+// every stream off and its PLND_* set as `perch-companion ardupilot-params`
+// writes them. The companion must ask for its streams, hold its
+// LANDING_TARGETs, and read the PLND_* values back over the pty.
+TEST(RealtimeStockArduCopter, LandsOnThePadAndTheCompanionReadsItsPlndParameters) {
+  // Hold 2.5 s: ArduCopter needs 2 s of LANDING_TARGETs before LAND. Bound
+  // 3 cm: runs 0-2 land 0.7-1.1 cm off; the same flight with PLND_ENABLED=0
+  // (a blind landing) 4.8 and 7.4 cm (hil/realtime/README.md).
+  const Landing l = land("--fc ardupilot --tolerance-m 0.03", "--start-alt-m 2 --hold-s 2.5");
+  ASSERT_TRUE(l.summary.is_object()) << l.output;
+  EXPECT_EQ(l.summary["fc"], "ardupilot") << l.output;
+  EXPECT_EQ(l.exit_code, 0) << l.output;
+  EXPECT_EQ(l.summary["landed"], 1) << l.output;
+  EXPECT_TRUE(l.summary["precision"].get<bool>()) << l.output;
+  EXPECT_LT(l.summary["landing_error_m"]["max"].get<double>(), 0.03) << l.output;
+  const auto& ac = l.summary["ardupilot_precland"];
+  EXPECT_GE(ac["acquisitions"].get<int>(), 1) << l.output;
+  EXPECT_EQ(ac["blind_lands"], 0) << l.output;
+  EXPECT_GT(l.summary["fused"].get<int>(), 50) << l.output;
+  // The companion's PLND_* check over the real pty: every value asked for and right.
+  EXPECT_GE(l.summary["fc_parser"]["param_reads"].get<int>(), 11) << l.output;
+  const std::string log = read_text(l.summary["companion"]["log"]);
+  EXPECT_NE(log.find("PLND_* parameters: all 11 as perch needs them"), std::string::npos) << log;
+  EXPECT_NE(log.find("hold 80 ms (PLND_LAG 0.081)"), std::string::npos) << log;
+}
+
+TEST(RealtimeStockArduCopter, AWrongPlndValueOnTheFcIsNamedByTheCompanion) {
+  // ArduPilot's default PLND_LAG and no land offset: the check names both
+  // (a few seconds of link are enough; the flight is cut short).
+  const Landing l = land("--fc ardupilot --param PLND_LAG=0.02 --param PLND_CAM_POS_X=0.05",
+                         "--start-alt-m 2 --hold-s 2.5 --timeout-s 6");
+  ASSERT_TRUE(l.summary.is_object()) << l.output;
+  const std::string log = read_text(l.summary["companion"]["log"]);
+  EXPECT_NE(log.find("PLND_LAG is 0.02 s on the flight controller, should be 0.081 s"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("PLND_CAM_POS_X is 0.05 m on the flight controller, should be 0 m"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("PLND_* parameters: all"), std::string::npos) << log;
+}
+
 }  // namespace
 }  // namespace perch::hil

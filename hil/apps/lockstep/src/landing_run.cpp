@@ -34,15 +34,6 @@ double yaw_of(const Eigen::Quaterniond& q) {
   return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
 }
 
-// One tick of whichever precision landing flies, as the log and the
-// sequence see it.
-struct PrecLandView {
-  PadEstimate estimate;
-  std::string_view state;
-  Eigen::Vector3d sp_vel_ned_mps = Eigen::Vector3d::Zero();
-  std::string_view last_reject = "none";
-};
-
 }  // namespace
 
 std::string_view to_string(FcKind k) {
@@ -99,19 +90,15 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
 
   fc::ParamStore params;
   params.add(fc.param_source());
-  fc::PrecLandHost precland(cfg.airframe.camera_pos_body_m,
-                            sim::footprint_depth_m(cfg.airframe.contact));
+  fc::HostedPrecLand precland(opt.fc, cfg.airframe.camera_pos_body_m,
+                              sim::footprint_depth_m(cfg.airframe.contact));
   // A landing run lands on its pad: a pad not yet seen at LAND is searched
   // for (firmware acquisition), not landed beside blind.
-  precland.set_land_target(fw::LandTarget::kRequired);
-  // Stock ArduCopter as its user sets it up: PLND_CAM_POS_* = the mount's
-  // lever arm, everything else at ArduPilot's defaults (PLND_LAG 0.02 s,
-  // PLND_LAND_OFS 0) unless the scenario's params say otherwise.
-  fc::AcPrecLandParams ac_params;
-  ac_params.cam_pos_body_m = cfg.airframe.camera_pos_body_m;
-  fc::AcPrecLand ac(ac_params);
-  const bool ardupilot = opt.fc == FcKind::ardupilot;
-  params.add(ardupilot ? ac.param_source() : precland.param_source());
+  precland.perch().set_land_target(fw::LandTarget::kRequired);
+  // Stock ArduCopter as its user sets it up (hosted_precland.hpp) unless the
+  // scenario's params say otherwise.
+  const bool ardupilot = precland.ardupilot();
+  params.add(precland.param_source());
   apply_scenario_params(s, params, opt.fc);  // checked when the scenario was loaded
   // The companion's hold makes capture-to-arrival L: PLND_LAG = L (no transit
   // here), as `perch-companion ardupilot-params` tells the user.
@@ -197,47 +184,21 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
     const fc::FcInput in = to_fc_input(sim.sensors(), std::nullopt);
     const std::vector<double> u = fc.update(in);
     const auto targets = endpoint.take_landing_targets();
-    PrecLandView view;
-    fw::PrecLandOutput pl_unused;  // the ArduCopter path has no library output
-    const fw::PrecLandOutput& pl = ardupilot ? pl_unused : precland.step(fc, targets);
-    uint64_t fused_now = 0;
-    if (ardupilot) {
-      const uint64_t fused_before = ac.counters().fused;
-      const fc::AcEstimate& est = ac.step(fc, targets);
-      fused_now = ac.counters().fused - fused_before;
-      view.estimate = {est.acquired(), est.pos_rel_ne_m};
-      view.state = fc::to_string(est.state);
-      if (const auto sp = ac.land_setpoint(fc.last_input()))
-        view.sp_vel_ned_mps.head<2>() = sp->vel_ne_mps;
-    } else {
-      view.estimate = {pl.estimate.valid,
-                       Eigen::Vector2d(pl.estimate.pos_rel_ne_m.x, pl.estimate.pos_rel_ne_m.y)};
-      view.state = fw::to_string(pl.setpoints.state);
-      view.sp_vel_ned_mps = Eigen::Vector3d(pl.setpoints.vel_ne_mps.x, pl.setpoints.vel_ne_mps.y,
-                                            pl.setpoints.vel_d_mps);
-      view.last_reject = fw::to_string(pl.last_reject);
-    }
+    const fc::PrecLandTick& view = precland.step(fc, targets);
+    const PadEstimate estimate{view.est_valid, view.est_pos_rel_ne_m};
     const sim::BatteryState& b = sim.sensors().battery;
     endpoint.tick(now, {b.voltage_v, b.current_a, b.consumed_mah, b.remaining});
     endpoint.take_output();  // telemetry to the companion (not consumed by the synthetic source)
     r.observations += targets.size();
-    if (ardupilot) {
-      r.fused += fused_now;
-      r.rejected += targets.size() - std::min<uint64_t>(fused_now, targets.size());
-    } else {
-      for (const fw::ObserveResult& o : precland.last_results()) {
-        if (o.fused())
-          ++r.fused;
-        else
-          ++r.rejected;
-      }
-    }
+    r.fused += view.fused;
+    r.rejected += view.rejected;
 
-    seq.update(t, fc, in, view.estimate, sim.truth().body.pos_ned_m, sim.truth().touchdown_time_us);
+    seq.update(t, fc, in, estimate, sim.truth().body.pos_ned_m, sim.truth().touchdown_time_us);
     const Phase phase = seq.phase();
     if (!ardupilot) {
-      r.max_retries = std::max<uint32_t>(r.max_retries, pl.setpoints.retries);
-      r.states_seen |= 1u << static_cast<unsigned>(pl.setpoints.state);
+      const fw::Setpoints& sp = precland.perch().output().setpoints;
+      r.max_retries = std::max<uint32_t>(r.max_retries, sp.retries);
+      r.states_seen |= 1u << static_cast<unsigned>(sp.state);
     }
 
     if (opt.csv && r.ticks % static_cast<uint64_t>(opt.csv_every) == 0) {
@@ -248,9 +209,8 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
                << tb.pos_ned_m.x() << ',' << tb.pos_ned_m.y() << ',' << tb.pos_ned_m.z() << ','
                << yaw_of(tb.q_ned_body) * 180 / M_PI << ',' << in.pos_ned_m.x() << ','
                << in.pos_ned_m.y() << ',' << in.pos_ned_m.z() << ',' << rel.x() << ',' << rel.y()
-               << ',' << view.estimate.valid << ','
-               << static_cast<float>(view.estimate.pos_rel_ne_m.x()) << ','
-               << static_cast<float>(view.estimate.pos_rel_ne_m.y()) << ',' << view.state << ','
+               << ',' << view.est_valid << ',' << static_cast<float>(view.est_pos_rel_ne_m.x())
+               << ',' << static_cast<float>(view.est_pos_rel_ne_m.y()) << ',' << view.state << ','
                << static_cast<float>(view.sp_vel_ned_mps.x()) << ','
                << static_cast<float>(view.sp_vel_ned_mps.y()) << ','
                << static_cast<float>(view.sp_vel_ned_mps.z()) << ',' << arrived_total << ','
@@ -327,8 +287,7 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
   r.landing_error_m = err.norm();
   r.yaw_error_deg = wrap_deg(yaw_of(tb.q_ned_body) * 180 / M_PI - s.pad.yaw_deg);
   r.est_rmse_m = seq.est_rmse_m();
-  r.final_target_state = ardupilot ? std::string(fc::to_string(ac.estimate().state))
-                                   : std::string(fw::to_string(precland.output().setpoints.state));
+  r.final_target_state = precland.final_state();
   r.parser_crc_errors = endpoint.parser_stats().crc_errors;
   r.camera = camera->counters();
   return r;

@@ -93,7 +93,8 @@ struct AcPrecLandCounters {
   uint64_t bad_value = 0;      // not finite, or no usable distance
   uint32_t init_failures = 0;  // a gap > init_max_gap_s while initialising
   uint32_t acquisitions = 0;
-  uint32_t losses = 0;  // acquired, then no update for lost_timeout_s
+  uint32_t losses = 0;       // acquired, then no update for lost_timeout_s
+  uint32_t blind_lands = 0;  // LAND entered without an acquired target (lands where it is)
 };
 
 /// The target as estimated now (PLND_LAG carried forward), relative to the

@@ -124,6 +124,7 @@ struct EndpointStats {
   uint32_t position_targets_rejected = 0;
   uint32_t param_sets_in = 0;
   uint32_t param_sets_rejected = 0;
+  uint32_t param_reads_in = 0;  // PARAM_REQUEST_READ for us (answered or not)
   uint32_t timesync_replies = 0;
   uint32_t stream_requests_in = 0;   // SET_MESSAGE_INTERVAL + REQUEST_DATA_STREAM
   uint32_t message_requests_in = 0;  // REQUEST_MESSAGE

@@ -48,6 +48,8 @@ struct MissionRunOptions {
   double csv_rate_hz = 10.0;
   bool frame_log = false;       // VEHICLE.frames.jsonl: every frame's solve (MissionCompanion)
   bool fc_streams_off = false;  // every FC stream rate 0 at start (stock ArduCopter port)
+  /// `--fc`: every vehicle's precision landing (WorldVehicleSpec::fc).
+  fc::PrecLandKind fc = fc::PrecLandKind::perch;
   /// Companion restart: vehicle `vehicle`'s companion is destroyed `at_s`
   /// after its milestone `after_event` (e.g. "left L1"; empty: after the
   /// start) and a new one, constructed at the first unfinished location of
@@ -108,6 +110,11 @@ struct VehicleOutcome {
   // The companion's calibration against the rendering camera's (world
   // camera_error): focal length error, %, and principal point offset, px.
   double focal_error_pct = 0, centre_error_px = 0;
+  // Its FC's precision landing ("perch", "ardupilot") and, for ArduCopter's,
+  // its counters (ac_precland.hpp): acquisitions, failed initialisations,
+  // losses, LANDs entered without an acquired target (blind landings).
+  std::string fc = "perch";
+  std::uint32_t fc_acquisitions = 0, fc_init_failures = 0, fc_losses = 0, fc_blind_lands = 0;
   std::vector<LocationTruth> locations;
   mission::MissionSummary summary;  // the companion's own
 };
@@ -127,6 +134,9 @@ struct MissionRunResult {
   std::string layout_identification;
   std::vector<std::string> layout_text;  // the same for people, a line each
 };
+
+/// The vehicle's FC precision landing and its counters, into `o` (both runners).
+void record_fc_precland(const WorldVehicle& v, VehicleOutcome& o);
 
 /// Loads the fleet file and the world, and flies one run. Errors: a file
 /// could not be read or the companion could not be set up (says which).

@@ -19,8 +19,8 @@
 
 #include <Eigen/Geometry>
 
+#include "perch/fc/hosted_precland.hpp"
 #include "perch/fc/mavlink_endpoint.hpp"
-#include "perch/fc/precland_host.hpp"
 #include "perch/hil/closed_loop.hpp"
 #include "perch/hil/mission_world_config.hpp"
 #include "perch/mission/mission_yaml.hpp"
@@ -41,6 +41,10 @@ struct WorldVehicleSpec {
   // Its FC starts with every telemetry stream off (a stock ArduCopter
   // companion port): the companion must ask.
   bool fc_streams_off = false;
+  // Its FC's precision landing: perch's firmware library, or stock
+  // ArduCopter's (hosted_precland.hpp; the FC then also identifies as a
+  // stock ArduPilot: no "perchhil" in AUTOPILOT_VERSION).
+  fc::PrecLandKind fc = fc::PrecLandKind::perch;
 };
 
 /// The world's vehicles from the fleet file (mission::load_fleet_file): the
@@ -67,7 +71,9 @@ class WorldVehicle {
   const WorldVehicleSpec& spec() const { return spec_; }
   const sim::Simulation& sim() const { return loop_.sim(); }
   const fc::FlightController& fc() const { return loop_.fc(); }
-  const fc::PrecLandHost& precland() const { return precland_; }
+  const fc::HostedPrecLand& precland() const { return precland_; }
+  /// The FC's parameter table (its own and the precision landing's PLND_*).
+  fc::ParamStore& params() { return params_; }
   const fc::MavlinkEndpoint& endpoint() const { return endpoint_; }
   std::uint64_t time_us() const { return loop_.sim().time_us(); }
 
@@ -84,7 +90,7 @@ class WorldVehicle {
   WorldVehicleSpec spec_;
   ClosedLoop loop_;
   fc::ParamStore params_;
-  fc::PrecLandHost precland_;
+  fc::HostedPrecLand precland_;
   fc::MavlinkEndpoint endpoint_;
   std::optional<sim::RangeSample> range_;
 };

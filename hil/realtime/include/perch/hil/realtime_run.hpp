@@ -24,6 +24,7 @@
 #include <string>
 
 #include "perch/companion/expected.hpp"
+#include "perch/fc/hosted_precland.hpp"
 #include "perch/hil/byte_faults.hpp"
 #include "perch/hil/scenario.hpp"
 #include "perch/mavlink/signing.hpp"
@@ -35,6 +36,10 @@ struct RealtimeOptions {
   std::string calib_path;      // empty: the committed default
   std::string pad_path;        // empty: the scenario's layout or the default
   std::string work_dir;        // socket, mount file, companion log
+  /// Which precision landing LAND flies (`--fc`): perch's firmware library
+  /// or stock ArduCopter's (hil/fc ac_precland.hpp; the FC then also
+  /// identifies as a stock ArduPilot and starts with every stream off).
+  fc::PrecLandKind fc = fc::PrecLandKind::perch;
   uint32_t run = 0;
   /// Renderer anti-aliasing (samples per pixel per axis, render::RendererOptions).
   int supersample = 1;  // 1 fits the real-time budget on a loaded 2-core machine
@@ -72,7 +77,7 @@ struct RealtimeOptions {
     double offset_m;  // truth, horizontal distance to the pad
     bool est_valid;
     double est_error_m;  // |estimate - truth|, horizontal
-    const char* target;  // firmware TargetState
+    const char* target;  // firmware TargetState, or ArduCopter's target state
     uint64_t fused;
     double overrun_ms;  // how late the loop ticks are
   };
@@ -88,6 +93,12 @@ struct RealtimeResult {
   double time_to_land_s = 0;
   double est_rmse_m = 0;
   std::string final_target_state;
+  /// `--fc ardupilot`: AcPrecLand's acquisitions, failed initialisations
+  /// ("PrecLand: Init Failed") and losses over the run.
+  uint32_t ac_acquisitions = 0, ac_init_failures = 0, ac_losses = 0;
+  uint32_t ac_blind_lands = 0;  // LAND entered without an acquired target
+  uint32_t fc_param_reads = 0;  // PARAM_REQUEST_READs the FC got (the companion's PLND_* check)
+  std::string fc = "perch";     // which precision landing flew ("perch", "ardupilot")
   uint64_t landing_targets_in = 0, fused = 0, rejected = 0;
   uint64_t parser_crc_errors = 0, parser_bytes = 0;
   /// The FC parser's signing counters (0 without --fc-signing-key).

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "perch/fc/hosted_precland.hpp"
 #include "perch/hil/scenario.hpp"
 #include "perch/hil/synthetic_camera.hpp"
 #include "perch/sim/simulation.hpp"
@@ -30,7 +31,7 @@ namespace perch::hil {
 /// Which flight controller lands: perch's firmware library hosted in the
 /// HIL flight controller (default), or stock ArduCopter's precision landing
 /// rebuilt from its documented behaviour (hil/fc ac_precland.hpp).
-enum class FcKind { perch, ardupilot };
+using FcKind = fc::PrecLandKind;  // hil/fc hosted_precland.hpp
 std::string_view to_string(FcKind k);
 std::optional<FcKind> fc_kind_from_string(std::string_view s);
 
