@@ -2,6 +2,7 @@
 #include <type_traits>
 
 #include "perch/mission/config.hpp"
+#include "perch/mission/inputs.hpp"
 #include "perch/mission/intents.hpp"
 
 namespace perch::mission {
@@ -44,6 +45,24 @@ const char* to_string(AckResult result) {
 
 const char* to_string(SearchPattern pattern) {
   return pattern == SearchPattern::kLawnMower ? "lawn_mower" : "expanding_square";
+}
+
+const char* to_string(GateMode mode) {
+  return mode == GateMode::kOn ? "on" : mode == GateMode::kOff ? "off" : "auto";
+}
+
+const char* to_string(Autopilot autopilot) {
+  switch (autopilot) {
+    case Autopilot::kArduPilot:
+      return "ardupilot";
+    case Autopilot::kPx4:
+      return "px4";
+    case Autopilot::kPerch:
+      return "perch";
+    case Autopilot::kUnknown:
+      break;
+  }
+  return "unknown";
 }
 
 const char* to_string(LocationAction action) {

@@ -10,6 +10,13 @@ namespace {
 
 constexpr std::uint32_t kPrearmCheckBit = 0x10000000U;  // MAV_SYS_STATUS_PREARM_CHECK
 
+// The FC's precision landing giving up on the target: ArduCopter's "PrecLand:
+// Init Failed" (LAND without an acquired target: it lands where it is), and
+// "PrecLand: Target Lost" (hil/fc ac_precland.hpp prints both).
+bool precland_lost_text(const std::string& t) {
+  return t.rfind("PrecLand: Init Failed", 0) == 0 || t.rfind("PrecLand: Target Lost", 0) == 0;
+}
+
 template <typename E>
 constexpr auto raw(E e) {
   return static_cast<std::underlying_type_t<E>>(e);
@@ -45,6 +52,13 @@ void MavlinkAdapter::on_frame(const mav::Frame& f, std::uint64_t now_us) {
     pos_time_us_ = now_us;
   } else if (auto a = mav::decode<mav::Attitude>(f)) {
     yaw_rad_ = a->yaw;
+  } else if (auto st = mav::decode<mav::Statustext>(f)) {
+    const auto end = std::find(st->text.begin(), st->text.end(), '\0');
+    const std::string text(st->text.begin(), end);
+    if (precland_lost_text(text)) {
+      ++stats_.precland_lost;
+      precland_lost_ = text;
+    }
   } else if (auto e = mav::decode<mav::ExtendedSysState>(f)) {
     on_ground_ = e->landed_state == raw(mav::MavLandedState::kOnGround);
   } else if (auto k = mav::decode<mav::CommandAck>(f)) {
@@ -85,6 +99,8 @@ StepInput MavlinkAdapter::take_input(std::uint64_t now_us) {
   v.battery_remaining_pct = battery_pct_;
   in.acks = std::move(acks_);
   acks_.clear();
+  in.fc_precland_lost = std::move(precland_lost_);
+  precland_lost_.reset();
   return in;
 }
 

@@ -283,6 +283,26 @@ bool Mission::pad_confirmed() const {
   return pad_fresh() && pad_consecutive_ >= config_.detections_to_confirm;
 }
 
+bool Mission::acquisition_gate_on() const {
+  switch (config_.acquisition.mode) {
+    case GateMode::kOn:
+      return true;
+    case GateMode::kOff:
+      return false;
+    case GateMode::kAuto:
+      break;
+  }
+  const Autopilot a = in_->link.autopilot;
+  return a != Autopilot::kPerch && a != Autopilot::kPx4;
+}
+
+float Mission::pad_tracked_s() const {
+  if (track_last_us_ == 0 ||
+      (now_us_ > track_last_us_ && now_us_ - track_last_us_ > us(config_.acquisition.max_gap_s)))
+    return 0.0F;
+  return static_cast<float>(track_last_us_ - track_start_us_) * 1e-6F;
+}
+
 bool Mission::airborne_state() const {
   switch (state_) {
     case State::kTakingOff:
@@ -391,6 +411,13 @@ void Mission::ingest_pads() {
       pad_consecutive_ = 0;
     }
     ++pad_consecutive_;
+    // The unbroken run of detections the acquisition gate asks for.
+    if (track_last_us_ == 0 ||
+        (obs.capture_time_us > track_last_us_ &&
+         obs.capture_time_us - track_last_us_ > us(config_.acquisition.max_gap_s))) {
+      track_start_us_ = obs.capture_time_us;
+    }
+    track_last_us_ = std::max(track_last_us_, obs.capture_time_us);
     pad_ = obs;
     pad_last_seen_us_ = std::max(pad_last_seen_us_, obs.capture_time_us);
   }
@@ -444,6 +471,7 @@ void Mission::start_location(int index) {
   pad_.reset();
   pad_last_seen_us_ = 0;
   pad_consecutive_ = 0;
+  track_start_us_ = track_last_us_ = 0;
   search_deadline_us_ = 0;
   land_retries_used_ = 0;
   LocationOutcome& o = outcomes_[static_cast<std::size_t>(index)];

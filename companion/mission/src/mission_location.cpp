@@ -38,9 +38,17 @@ void Mission::run_align_yaw() {
   const bool inside =
       horizontal_distance_m(position(), target) <= config_.tolerance.hover_m &&
       std::fabs(wrap_pi(in_->vehicle.yaw_rad - yaw_target)) <= config_.tolerance.yaw_rad;
-  if (settled(inside)) {
+  // ArduCopter does not turn to the pad: the heading is ours to set first.
+  // Its precision landing acquires the target only after 2 s of updates;
+  // LAND before that lands blind beside the pad, so the hover goes on until
+  // the pad has been tracked that long (the gap resets it).
+  const bool gate = acquisition_gate_on();
+  const bool tracked = !gate || pad_tracked_s() >= config_.acquisition.tracked_s;
+  if (settled(inside) && tracked) {
     hold_yaw_rad_ = yaw_target;
-    enter(State::kPrecisionLand, "aligned with pad");
+    enter(State::kPrecisionLand, gate ? "aligned with pad, tracked " +
+                                            fixed(static_cast<double>(pad_tracked_s()), 1) + " s"
+                                      : "aligned with pad");
   }
 }
 
@@ -67,6 +75,13 @@ void Mission::run_precision_land() {
     if (st == CommandTracker::Status::kAccepted) phase_ = 2;
   }
   if (v.on_ground) return enter(State::kLanded, "touchdown");
+  // The FC's precision landing gave up on the target (a stock ArduCopter then
+  // lands where it is): back up and try again while it can still see the pad.
+  if (in_->fc_precland_lost && acquisition_gate_on() && has_position() &&
+      height_over_pad_m() > config_.failsafe.min_visible_height_m) {
+    return retry_landing("flight controller: " + *in_->fc_precland_lost + " at " +
+                         fixed(static_cast<double>(height_over_pad_m()), 2) + " m");
+  }
   if (!pad_fresh() && has_position() &&
       height_over_pad_m() > config_.failsafe.min_visible_height_m) {
     return retry_landing("pad lost at " + fixed(static_cast<double>(height_over_pad_m()), 2) +

@@ -10,6 +10,7 @@ TickResult MissionSession::tick(std::uint64_t now_us, const std::vector<mav::Fra
   in.pads = companion.pads;
   in.link.last_frame_us = companion.last_frame_us;
   in.link.time_synced = companion.time_synced;
+  in.link.autopilot = companion.autopilot;
   in.start_requested = companion.start_requested;
   in.abort_requested = companion.abort_requested;
   in.measurement_done = companion.measurement_done;

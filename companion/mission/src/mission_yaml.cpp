@@ -127,6 +127,19 @@ void read_failsafe(YamlReader& r, const YAML::Node& n, Failsafe& f) {
   r.number(n, p, "disarm_wait_s", f.disarm_wait_s, false, kDuration);
 }
 
+void read_acquisition(YamlReader& r, const YAML::Node& n, AcquisitionGate& g) {
+  const std::string p = "acquisition";
+  r.check_keys(n, p, {"mode", "tracked_s", "max_gap_s"});
+  choice(r, n, p, "mode", g.mode,
+         {{"auto", GateMode::kAuto}, {"on", GateMode::kOn}, {"off", GateMode::kOff}});
+  // ArduCopter acquires after 2 s of updates at most 0.5 s apart: a shorter
+  // track or a longer gap would let LAND start blind.
+  r.number(n, p, "tracked_s", g.tracked_s, false, util::within(2.0, 60.0, "s"));
+  r.number(n, p, "max_gap_s", g.max_gap_s, false, [](float v) {
+    return v > 0.0F && v <= 0.5F ? "" : "must be in (0, 0.5] s, got " + show(v);
+  });
+}
+
 // Pad files already read: a mission may name one file for many locations.
 struct PadIds {
   std::vector<int> ids;
@@ -195,6 +208,7 @@ MissionLoad read_mission(YamlReader& r, const YAML::Node& root, const std::strin
                                    "time_limits_s",
                                    "tolerances",
                                    "failsafe",
+                                   "acquisition",
                                    "adaptive_layout",
                                    "locations"};
   keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
@@ -234,6 +248,7 @@ MissionLoad read_mission(YamlReader& r, const YAML::Node& root, const std::strin
   if (const YAML::Node n = root["time_limits_s"]) read_limits(r, n, c.limits);
   if (const YAML::Node n = root["tolerances"]) read_tolerances(r, n, c.tolerance);
   if (const YAML::Node n = root["failsafe"]) read_failsafe(r, n, c.failsafe);
+  if (const YAML::Node n = root["acquisition"]) read_acquisition(r, n, c.acquisition);
 
   const YAML::Node locs = root["locations"];
   if (!locs) {

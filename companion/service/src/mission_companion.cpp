@@ -28,6 +28,21 @@ bool vision_active(mission::State s) {
   }
 }
 
+// The mission's view of the autopilot profile (its acquisition gate).
+mission::Autopilot mission_autopilot(AutopilotProfile p) {
+  switch (p) {
+    case AutopilotProfile::kArduPilot:
+      return mission::Autopilot::kArduPilot;
+    case AutopilotProfile::kPx4:
+      return mission::Autopilot::kPx4;
+    case AutopilotProfile::kPerch:
+      return mission::Autopilot::kPerch;
+    case AutopilotProfile::kUnknown:
+      break;
+  }
+  return mission::Autopilot::kUnknown;
+}
+
 Eigen::Isometry3d isometry(const PadPose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = pose.rotation_camera_from_pad;
@@ -249,6 +264,7 @@ void MissionCompanion::Impl::step(int64_t now_us) {
   cs.pads.swap(pads);
   cs.last_frame_us = static_cast<std::uint64_t>(std::max<int64_t>(last_frame_us, 0));
   cs.time_synced = link.timesync().estimate(now_us).source == ClockSource::kTimesync;
+  cs.autopilot = mission_autopilot(link.streams().profile());
   cs.start_requested = config.auto_start && !start_sent;
   start_sent = true;
   cs.abort_requested = abort_requested;

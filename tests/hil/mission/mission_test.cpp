@@ -130,6 +130,56 @@ TEST(HilMission, ShortMissionLandsAgainstAnFcWhoseStreamRatesAreAllZero) {
   EXPECT_LT(*l1.landing_error_m, 0.05);
 }
 
+// Stock ArduCopter (--fc ardupilot: its precision landing, acquired only after
+// 2 s of LANDING_TARGETs no more than 0.5 s apart; identity; streams off;
+// PLND_* as ardupilot-params writes them), the pad out of view at the start:
+// the mission searches, hovers over the pad until it has been tracked long
+// enough (the acquisition gate, on for ArduPilot) and turns to its yaw, so
+// LAND starts with the target acquired, not blind. The same mission with the
+// gate off enters LAND before ArduCopter has the target.
+Flown fly_stock(const std::string& mission) {
+  auto w = load_world_file(data("test-world.yaml"));
+  EXPECT_TRUE(w.ok()) << w.error();
+  MissionRunOptions opt;
+  opt.fleet_file = data(mission);
+  opt.out_dir = scratch(fs::path(mission).stem().string());
+  opt.seed = 3;
+  opt.sim_limit_s = 240;
+  opt.fc = fc::PrecLandKind::ardupilot;
+  auto r = run_mission(*w, opt);
+  EXPECT_TRUE(r.ok()) << r.error();
+  return {r.ok() ? r.value() : MissionRunResult{}, opt.out_dir};
+}
+
+TEST(HilMission, StockArduCopterAcquiresTheTargetBeforeLandAndLandsOnThePad) {
+  const Flown f = fly_stock("test-stock.yaml");
+  expect_safe_and_done(f);
+  const VehicleOutcome& v = f.result.vehicles.at(0);
+  EXPECT_EQ(v.fc, "ardupilot");
+  EXPECT_GE(v.fc_acquisitions, 1u);
+  EXPECT_EQ(v.fc_blind_lands, 0u);  // no "PrecLand: Init Failed, landing normally"
+  const LocationTruth& l1 = v.locations.at(0);
+  EXPECT_EQ(l1.result, "landed");
+  EXPECT_TRUE(l1.on_structure);
+  ASSERT_TRUE(l1.landing_error_m);
+  EXPECT_LT(*l1.landing_error_m, 0.05);
+  EXPECT_EQ(l1.landing_attempts, 1);
+  bool searched = false, gated = false;
+  for (const nlohmann::json& t : transitions(f.dir / "test-stock.jsonl")) {
+    searched |= t.value("to", "") == "SEARCH" && t.value("from", "") == "TRANSIT";
+    gated |= t.value("to", "") == "PRECISION_LAND" &&
+             t.value("event", "").find("tracked") != std::string::npos;
+  }
+  EXPECT_TRUE(searched);  // the pad was out of view at first
+  EXPECT_TRUE(gated);
+  std::printf("stock ArduCopter: landed %.1f cm from L1, %u acquisition(s), %u blind LAND(s)\n",
+              *l1.landing_error_m * 100, v.fc_acquisitions, v.fc_blind_lands);
+
+  const Flown u = fly_stock("test-stock-ungated.yaml");
+  expect_safe_and_done(u);
+  EXPECT_EQ(u.result.vehicles.at(0).fc_blind_lands, 1u);  // what the gate prevented
+}
+
 // The companion's calibration off the rendering camera's (1 % focal, 3 px
 // principal point, 1-sigma): the landing still within 5 cm.
 TEST(HilMission, ShortMissionLandsWithAnImperfectCalibration) {

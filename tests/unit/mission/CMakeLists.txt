@@ -5,6 +5,7 @@ perch_add_gtest(perch_mission_tests
     test_mission_sequence.cpp
     test_mission_commands.cpp
     test_mission_locations.cpp
+    test_mission_acquisition.cpp
     test_mission_failsafes.cpp
     test_mission_layout.cpp
     test_mission_restart.cpp

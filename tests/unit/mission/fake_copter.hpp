@@ -43,6 +43,7 @@ class FakeCopter {
   bool time_synced = true;
   bool camera = true;
   bool ready = true;
+  Autopilot autopilot = Autopilot::kUnknown;  // as the companion identified it
   float battery_drain_pct_per_s = 0.05F;
   float max_speed_mps = 2.0F;
   float noise_m = 0.0F;  // pad position noise (uniform +-)
@@ -72,6 +73,7 @@ class FakeCopter {
     in.link.last_heartbeat_us = last_heartbeat_us_;
     in.link.last_frame_us = camera ? now_us : 0;
     in.link.time_synced = time_synced;
+    in.link.autopilot = autopilot;
     in.vehicle.armed = armed;
     in.vehicle.custom_mode = static_cast<std::uint32_t>(mode);
     in.vehicle.ready = ready;

@@ -165,6 +165,34 @@ TEST(MavlinkAdapter, PrearmCheckAndLandedStateFallback) {
   EXPECT_TRUE(in.vehicle.ready);
 }
 
+TEST(MavlinkAdapter, TheFcsPrecLandGivingUpIsReportedOnce) {
+  AdapterOverBytes a;
+  FcEndpoint fc;
+  auto text = [](const char* t) {
+    mav::Statustext st;
+    std::memcpy(st.text.data(), t, std::strlen(t));
+    return st;
+  };
+  fc.send(text("PrecLand: Target Acquired"));
+  auto b = fc.take_bytes();
+  a.receive(b.data(), b.size(), 1'000'000);
+  EXPECT_FALSE(a.take_input(1'000'000).fc_precland_lost);
+  fc.send(text("PrecLand: Init Failed, landing normally"));
+  b = fc.take_bytes();
+  a.receive(b.data(), b.size(), 1'100'000);
+  const StepInput in = a.take_input(1'100'000);
+  ASSERT_TRUE(in.fc_precland_lost);
+  EXPECT_EQ(*in.fc_precland_lost, "PrecLand: Init Failed, landing normally");
+  EXPECT_FALSE(a.take_input(1'200'000).fc_precland_lost);  // taken once
+  // The same words from another component (a GCS relaying) do not count.
+  mav::Encoder gcs(255, 190);
+  std::uint8_t frame[mav::kMaxFrameLength];
+  const std::size_t n = gcs.encode(text("PrecLand: Target Lost"), frame, sizeof frame);
+  a.receive(frame, n, 1'300'000);
+  EXPECT_FALSE(a.take_input(1'300'000).fc_precland_lost);
+  EXPECT_EQ(a.stats().precland_lost, 1U);
+}
+
 TEST(MavlinkAdapter, AcksAreDrainedAndFiltered) {
   AdapterOverBytes a;
   FcEndpoint fc;

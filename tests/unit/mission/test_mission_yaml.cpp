@@ -74,6 +74,21 @@ TEST_F(MissionYaml, MinimalFileLoadsWithDefaults) {
   EXPECT_FLOAT_EQ(c.locations[0].yaw_deg, 0.0F);  // pads face north unless surveyed otherwise
 }
 
+TEST_F(MissionYaml, AcquisitionGateIsRead) {
+  MissionLoad r = parse_mission(
+      std::string(kValid) + "acquisition: {mode: off, tracked_s: 3, max_gap_s: 0.25}\n", "m.yaml",
+      dir_.string());
+  ASSERT_TRUE(std::holds_alternative<MissionConfig>(r))
+      << format_errors(std::get<std::vector<ConfigError>>(r));
+  const AcquisitionGate& g = std::get<MissionConfig>(r).acquisition;
+  EXPECT_EQ(g.mode, GateMode::kOff);
+  EXPECT_FLOAT_EQ(g.tracked_s, 3.0F);
+  EXPECT_FLOAT_EQ(g.max_gap_s, 0.25F);
+  EXPECT_EQ(
+      std::get<MissionConfig>(parse_mission(kValid, "m.yaml", dir_.string())).acquisition.mode,
+      GateMode::kAuto);
+}
+
 struct BadCase {
   const char* name;
   const char* yaml;
@@ -123,6 +138,18 @@ INSTANTIATE_TEST_SUITE_P(
                 "name: t\nsearch_height_m: high\n"
                 "locations:\n  - {name: A, pad: pad-a.yaml, approx_ned_m: [1, 0, 0], dwell_s: 5}\n",
                 2, "search_height_m", "expected a number, got 'high'"},
+        BadCase{"AcquisitionTooShortForArduCopter",
+                "name: t\nsearch_height_m: 3\nacquisition: {mode: on, tracked_s: 1.5}\n"
+                "locations:\n  - {name: A, pad: pad-a.yaml, approx_ned_m: [1, 0, 0], dwell_s: 5}\n",
+                3, "acquisition.tracked_s", "must be within [2, 60] s, got 1.5"},
+        BadCase{"AcquisitionGapTooLong",
+                "name: t\nsearch_height_m: 3\nacquisition: {max_gap_s: 0.8}\n"
+                "locations:\n  - {name: A, pad: pad-a.yaml, approx_ned_m: [1, 0, 0], dwell_s: 5}\n",
+                3, "acquisition.max_gap_s", "must be in (0, 0.5] s, got 0.8"},
+        BadCase{"AcquisitionMode",
+                "name: t\nsearch_height_m: 3\nacquisition: {mode: sometimes}\n"
+                "locations:\n  - {name: A, pad: pad-a.yaml, approx_ned_m: [1, 0, 0], dwell_s: 5}\n",
+                3, "acquisition.mode", "expected one of auto, on, off, got 'sometimes'"},
         BadCase{"Pattern",
                 "name: t\nsearch_height_m: 3\nsearch: {pattern: spiral}\n"
                 "locations:\n  - {name: A, pad: pad-a.yaml, approx_ned_m: [1, 0, 0], dwell_s: 5}\n",

@@ -96,6 +96,26 @@ struct Failsafe {
   float disarm_wait_s = 3.0F;         // landed but still armed this long: command disarm
 };
 
+// When LAND may start: a flight controller whose own precision landing
+// acquires the target (stock ArduCopter: LANDING_TARGETs no more than 0.5 s
+// apart for 2 s) lands blind, beside the pad, when LAND starts before that.
+// With the gate on, ALIGN_YAW (the GUIDED hover over the pad) ends only once
+// the pad has been tracked without a gap longer than `max_gap_s` for
+// `tracked_s` (≥ 2 s: ArduCopter's 2 s, plus margin for the link and the
+// companion's latency hold), and PRECISION_LAND goes back up (REACQUIRE)
+// when the FC reports the target lost ("PrecLand: Target Lost", "PrecLand:
+// Init Failed") above min_visible_height_m.
+enum class GateMode { kAuto, kOn, kOff };
+const char* to_string(GateMode mode);
+struct AcquisitionGate {
+  // auto: on unless the FC is known to acquire by itself from capture-time
+  // stamped targets (perch's firmware, PX4): on for ArduPilot and an FC not
+  // yet identified.
+  GateMode mode = GateMode::kAuto;
+  float tracked_s = 2.5F;
+  float max_gap_s = 0.5F;
+};
+
 struct MissionConfig {
   std::string name;
   std::array<float, 3> home_ned_m{};  // normally the origin
@@ -110,6 +130,7 @@ struct MissionConfig {
   TimeLimits limits;
   Tolerances tolerance;
   Failsafe failsafe;
+  AcquisitionGate acquisition;
   // After each landed location's dwell ("measurement done"), ask for the next layout (REPLAN)
   // and follow the order: stay for the next setup, move to another of `locations`, or finish.
   // `locations` are then the candidate pads; the first is flown first.

@@ -17,11 +17,17 @@
 
 namespace perch::mission {
 
+// The flight controller's kind, as the companion identified it (HEARTBEAT's
+// autopilot, AUTOPILOT_VERSION; companion/link streams.hpp).
+enum class Autopilot { kUnknown, kArduPilot, kPx4, kPerch };
+const char* to_string(Autopilot autopilot);
+
 // Link and sensor freshness, for the preflight checks and the link failsafe.
 struct LinkStatus {
   std::uint64_t last_heartbeat_us = 0;  // last HEARTBEAT from the flight controller
   std::uint64_t last_frame_us = 0;      // last camera frame delivered by the pipeline
   bool time_synced = false;             // TIMESYNC offset estimate converged
+  Autopilot autopilot = Autopilot::kUnknown;
 };
 
 // Vehicle state reported by the flight controller.
@@ -76,6 +82,10 @@ struct StepInput {
   std::vector<std::string> events;  // external events (other vehicles), see Location::wait_for
                                     // sensor: recording of the current location finished
   std::optional<LayoutOrder> layout_order;  // in REPLAN: the next setup's order
+  // The FC's own precision landing said since the last step that it lost
+  // the target or could not acquire it (its STATUSTEXT, e.g. "PrecLand:
+  // Target Lost"; MavlinkAdapter).
+  std::optional<std::string> fc_precland_lost;
 };
 
 }  // namespace perch::mission

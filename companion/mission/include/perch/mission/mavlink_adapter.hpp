@@ -15,6 +15,9 @@
 //   EXTENDED_SYS_STATE  vehicle.on_ground (landed_state ON_GROUND); until one
 //                       arrives, on_ground = !armed
 //   COMMAND_ACK         acks (for this system/component or broadcast)
+//   STATUSTEXT          fc_precland_lost: "PrecLand: Init Failed..." or
+//                       "PrecLand: Target Lost" (the FC's precision landing
+//                       gave up on the target)
 // Out: see intents.hpp; COMMAND_LONG.confirmation counts re-sends of a
 // command; STATUSTEXT longer than 50 characters goes in MAVLink 2 chunks
 // (id, chunk_seq; counted); our own HEARTBEAT
@@ -26,6 +29,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "perch/mavlink/messages.hpp"
@@ -53,6 +57,7 @@ struct MavlinkAdapterStats {
   std::uint32_t position_targets_sent = 0;
   std::uint32_t status_texts_chunked = 0;  // longer than 50 characters: sent in chunks
   std::uint32_t unmapped_results = 0;      // MAV_RESULT values the core does not know (-> FAILED)
+  std::uint32_t precland_lost = 0;         // the FC's "PrecLand: Init Failed / Target Lost"
 };
 
 class MavlinkAdapter {
@@ -99,6 +104,7 @@ class MavlinkAdapter {
   float yaw_rad_ = 0.0F;
   std::optional<float> battery_pct_;
   std::vector<CommandAck> acks_;
+  std::optional<std::string> precland_lost_;  // since the last take_input
   std::map<std::uint16_t, int> confirmation_;
   std::uint16_t text_id_ =
       0;  // of the last chunked STATUSTEXT  // re-send count per pending command

@@ -21,10 +21,13 @@
 //   Search         limit                       -> location failed (next location or ReturnHome)
 //   Approach,      limit                       -> location failed
 //   AlignYaw       pad lost                    -> Search (same time budget)
+//                  (acquisition gate: leaves only after the pad is tracked
+//                  for acquisition.tracked_s without a gap > max_gap_s)
 //   Register       held for the dwell time     -> registration recorded, next location
 //                                                 (ReturnHome after the last)
 //   PrecisionLand  pad lost above min height,  -> Reacquire (climb), up to N retries,
-//                  or limit                       then location failed
+//                  the FC's "target lost" above   then location failed
+//                  it (gate on), or limit
 //                  LAND refused                -> location failed
 //   Reacquire      limit                       -> location failed
 //                  GUIDED refused              -> ReturnHome
@@ -209,6 +212,10 @@ class Mission {
   bool mode_is(CopterMode mode) const;
   bool pad_fresh() const;
   bool pad_confirmed() const;
+  // The acquisition gate (config.hpp AcquisitionGate): on for this FC, and
+  // how long the pad has been tracked without a gap (0 when the gap is open).
+  bool acquisition_gate_on() const;
+  float pad_tracked_s() const;
   bool link_ok() const;
   bool airborne_state() const;
   bool has_position() const { return in_->vehicle.pos_ned_m.has_value(); }
@@ -241,6 +248,8 @@ class Mission {
   std::optional<PadObservation> pad_;  // wanted pad, this location
   std::uint64_t pad_last_seen_us_ = 0;
   int pad_consecutive_ = 0;
+  std::uint64_t track_start_us_ = 0;  // capture time of the first of the unbroken run
+  std::uint64_t track_last_us_ = 0;   // newest capture time of it
   std::uint64_t ignored_observations_ = 0;
   std::uint64_t search_deadline_us_ = 0;  // per location, shared by re-searches
   int land_retries_used_ = 0;

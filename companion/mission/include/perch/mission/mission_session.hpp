@@ -16,9 +16,10 @@ namespace perch::mission {
 
 // What the rest of the companion knows at this tick.
 struct CompanionState {
-  std::vector<PadObservation> pads;  // poses solved since the last tick (NED)
-  std::uint64_t last_frame_us = 0;   // newest camera frame
-  bool time_synced = false;          // TIMESYNC converged
+  std::vector<PadObservation> pads;           // poses solved since the last tick (NED)
+  std::uint64_t last_frame_us = 0;            // newest camera frame
+  bool time_synced = false;                   // TIMESYNC converged
+  Autopilot autopilot = Autopilot::kUnknown;  // the FC, as identified
   bool start_requested = false;
   bool abort_requested = false;
   bool measurement_done = false;
