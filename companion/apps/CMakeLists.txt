@@ -12,7 +12,7 @@ target_link_libraries(perch_companion_padtools PUBLIC perch::companion_config pe
 perch_target_warnings(perch_companion_padtools)
 
 add_executable(perch-companion src/perch_companion.cpp src/detect_command.cpp
-               src/run_command.cpp src/mission_command.cpp src/serial_link.cpp
+               src/run_command.cpp src/frame_worker.cpp src/mission_command.cpp src/serial_link.cpp
                src/signing_option.cpp src/stock_ardupilot.cpp)
 target_link_libraries(perch-companion PRIVATE perch::companion_vision perch::companion_camera
                       perch::companion_link perch::companion_service perch::mavlink_keys

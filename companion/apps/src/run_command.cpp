@@ -1,5 +1,7 @@
-// perch-companion run: the live service. One loop: newest frame -> pose ->
-// LANDING_TARGET; between frames, serial bytes in, heartbeat/TIMESYNC out.
+// perch-companion run: the live service. One loop owns the link: serial
+// bytes in, heartbeat/TIMESYNC/held LANDING_TARGETs out, waking for the next
+// release; the newest frame -> pose runs on a worker thread (frame_worker.hpp)
+// and its result becomes a LANDING_TARGET in the loop.
 // The serial port is reopened after errors (SerialLink), a bounded number
 // of times; SIGINT/SIGTERM stop cleanly.
 //
@@ -18,12 +20,15 @@
 // the signing check reach the link; refusals are reported once per reason
 // and counted on the status line and in the last line at the stop.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <thread>
 
 #include "commands.hpp"
+#include "frame_worker.hpp"
 #include "perch/companion/capture_thread.hpp"
 #include "perch/companion/endpoint.hpp"
 #include "perch/companion/frame_source.hpp"
@@ -99,6 +104,21 @@ std::string hold_status(const LinkCore& link, int baud) {
                 static_cast<double>(c.max_late_excess_us) * 1e-3, mean_ms,
                 static_cast<double>(c.max_release_delay_us) * 1e-3);
   return buf;
+}
+
+// The 5 s status line (the worker idle: the pipeline's counters are ours).
+std::string status_line(const Pipeline& pipeline, const LinkCore& link, const Endpoint& endpoint,
+                        const CaptureThread& capture, int64_t t, int baud) {
+  const auto& c = pipeline.counters();
+  const auto clock = link.timesync().estimate(t);
+  return "frames " + std::to_string(c.frames) + " ok " + std::to_string(c.ok) + " no_tags " +
+         std::to_string(c.no_pad_tags) + " rms_gate " + std::to_string(c.rms_too_high) +
+         " | LANDING_TARGET " + std::to_string(link.counters().landing_targets_out) + " | clock " +
+         to_string(clock.source) + " offset " + std::to_string(clock.offset_us) + " us rtt " +
+         std::to_string(clock.rtt_us) + " us | fc " + (link.fc_alive(t) ? "alive" : "silent") +
+         " | autopilot " + to_string(link.streams().profile()) + missing_streams(link) +
+         signing_status(endpoint.signing_health()) + " | dropped frames " +
+         std::to_string(capture.stats().overwritten) + hold_status(link, baud);
 }
 
 }  // namespace
@@ -184,6 +204,7 @@ int run_command(int argc, char** argv) {
   SerialLink serial(args->get("serial"), static_cast<int>(*baud), log);
   int64_t next_status_us = monotonic_us() + 5000000;
   std::optional<Pipeline> pipeline;
+  std::optional<FrameWorker> worker;  // after `pipeline`: destroyed first
   auto flush = [&] { serial.write(endpoint.take_output()); };
 
   const int64_t started_us = monotonic_us();
@@ -195,7 +216,17 @@ int run_command(int argc, char** argv) {
       exit_code = kLinkLost;
       break;
     }
-    const std::vector<uint8_t> rx = serial.read(2, monotonic_us());
+    // Wake for the next held LANDING_TARGET (latency_hold.hpp) from the
+    // port's own poll timeout, not after a detection: those run on the
+    // worker (frame_worker.hpp).
+    int wait_ms = 2;
+    int64_t release_us = 0;
+    if (link.hold().next_release_us(&release_us)) {
+      const int64_t until = release_us - monotonic_us();
+      wait_ms = static_cast<int>(std::clamp<int64_t>((until + 999) / 1000, 0, 2));
+    }
+    const std::vector<uint8_t> rx = serial.read(wait_ms, monotonic_us());
+    if (!serial.is_open()) std::this_thread::sleep_for(std::chrono::milliseconds(wait_ms));
     if (!rx.empty()) {
       const int64_t now = monotonic_us();
       endpoint.on_bytes(rx.data(), rx.size(), [&](const mav::Frame& f) {
@@ -220,13 +251,24 @@ int run_command(int argc, char** argv) {
     for (const std::string& report : plnd.take_reports())
       log(report);
 
-    // Wake for the next held LANDING_TARGET rather than up to 5 ms after it.
-    int wait_ms = 5;
-    int64_t release_us = 0;
-    if (link.hold().next_release_us(&release_us)) {
-      const int64_t until = release_us - monotonic_us();
-      wait_ms = static_cast<int>(std::clamp<int64_t>((until + 999) / 1000, 0, 5));
+    // A detection done: its LANDING_TARGET (held for a stock ArduPilot).
+    // The worker is idle from here until the next start(), so the pipeline
+    // is the loop's to read.
+    if (worker) {
+      if (auto r = worker->take_result()) {
+        const int64_t t = monotonic_us();
+        link.landing_target(pad_measurement(*r, pipeline->pad()), t, endpoint);
+        flush();
+        if (t >= next_status_us) {
+          next_status_us = t + 5000000;
+          log(status_line(*pipeline, link, endpoint, capture, t, static_cast<int>(*baud)));
+        }
+      }
+      if (worker->busy()) continue;
     }
+
+    // The worker is free: the newest frame, waited for (up to the next
+    // release) only while nothing else is due.
     auto frame = capture.take_newest(wait_ms);
     if (!frame) {
       const CaptureStats st = capture.stats();
@@ -249,29 +291,14 @@ int run_command(int argc, char** argv) {
         return kBadOption;
       }
       pipeline.emplace(std::move(p.value()));
+      worker.emplace(*pipeline);
     }
-    const int64_t t = monotonic_us();
-    const auto fc_us = link.timesync().to_fc_us(frame->capture_time_us, t);
+    const auto fc_us = link.timesync().to_fc_us(frame->capture_time_us, monotonic_us());
     const std::optional<Eigen::Quaterniond> attitude =
         fc_us ? nav.attitude_at(*fc_us, kAttitudeMatchUs) : std::nullopt;
-    const FrameResult r = pipeline->process(frame->gray, frame->capture_time_us, attitude);
-    link.landing_target(pad_measurement(r, pipeline->pad()), monotonic_us(), endpoint);
-    flush();
-
-    if (t >= next_status_us) {
-      next_status_us = t + 5000000;
-      const auto& c = pipeline->counters();
-      const auto clock = link.timesync().estimate(t);
-      log("frames " + std::to_string(c.frames) + " ok " + std::to_string(c.ok) + " no_tags " +
-          std::to_string(c.no_pad_tags) + " rms_gate " + std::to_string(c.rms_too_high) +
-          " | LANDING_TARGET " + std::to_string(link.counters().landing_targets_out) + " | clock " +
-          to_string(clock.source) + " offset " + std::to_string(clock.offset_us) + " us rtt " +
-          std::to_string(clock.rtt_us) + " us | fc " + (link.fc_alive(t) ? "alive" : "silent") +
-          " | autopilot " + to_string(link.streams().profile()) + missing_streams(link) +
-          signing_status(endpoint.signing_health()) + " | dropped frames " +
-          std::to_string(capture.stats().overwritten) + hold_status(link, static_cast<int>(*baud)));
-    }
+    worker->start(std::move(frame->gray), frame->capture_time_us, attitude);
   }
+  worker.reset();  // a detection in progress ends before the pipeline goes
   capture.stop();
   if (endpoint.signing_enabled()) {
     log("LANDING_TARGET " + std::to_string(link.counters().landing_targets_out) +

@@ -320,6 +320,17 @@ TEST(RealtimeStockArduCopter, LandsOnThePadAndTheCompanionReadsItsPlndParameters
   const std::string log = read_text(l.summary["companion"]["log"]);
   EXPECT_NE(log.find("PLND_* parameters: all 11 as perch needs them"), std::string::npos) << log;
   EXPECT_NE(log.find("hold 80 ms (PLND_LAG 0.081)"), std::string::npos) << log;
+  // Each held LANDING_TARGET leaves at capture + 80 ms from the serial loop's
+  // own poll timeout, not after the detection in progress (frame_worker.hpp):
+  // release delay mean 0.7-1.1 ms over five runs; 1.9-3.2 ms when releases
+  // waited for the next frame. The worst (2.7-10.5 ms now, 10-54 ms then)
+  // is the machine's scheduling under load as much as ours: not asserted.
+  const std::size_t at = log.rfind(" release +");
+  ASSERT_NE(at, std::string::npos) << log;
+  double mean_ms = -1, max_ms = -1;
+  ASSERT_EQ(std::sscanf(log.c_str() + at, " release +%lf/%lf ms", &mean_ms, &max_ms), 2) << log;
+  EXPECT_LT(mean_ms, 1.5) << log;
+  std::printf("release delay mean %.2f ms, worst %.2f ms\n", mean_ms, max_ms);
 }
 
 TEST(RealtimeStockArduCopter, AWrongPlndValueOnTheFcIsNamedByTheCompanion) {

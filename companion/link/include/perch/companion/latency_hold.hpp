@@ -23,10 +23,12 @@
 // 50 Hz, LOCAL_POSITION_NED 20 Hz) and has to be extrapolated to the send
 // instant; a 0.5° attitude error at 5 m is 4 cm, ten times the lag error it
 // removes. The hold needs no model of the vehicle at all, and its residual is
-// only the timing error of the release: the loop's wake-up granularity and
-// the frame being processed when a release falls due (`release_delay`,
-// measured and counted here: in `perch-hil land` on the loaded 2-core
-// machine, mean 3 ms, worst 28 ms, the worst being a detection in progress),
+// only the timing error of the release: the loop's wake-up granularity
+// (`release_delay`, measured and counted here; `perch-companion run` wakes
+// for each release from its serial poll timeout, the detection on a worker
+// thread: in `perch-hil land --fc ardupilot` on the loaded 2-core machine,
+// mean 0.7-0.8 ms, worst 2.7-4.0 ms; it was mean 3 ms, worst 28 ms, while a
+// release due during a detection waited for it),
 // the serial transit jitter and ArduCopter's own 400 Hz quantisation of
 // PLND_LAG (its inertial history has round(PLND_LAG · 400) slots, 2.5 ms):
 // at the 0.1–0.3 m/s a vehicle drifts over a pad, ≈ 1 mm on average, < 1 cm
