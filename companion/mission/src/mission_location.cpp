@@ -30,7 +30,16 @@ void Mission::run_approach() {
 }
 
 void Mission::run_align_yaw() {
-  if (elapsed_s() > config_.limits.align_yaw_s) return location_failed("yaw alignment timed out");
+  if (elapsed_s() > config_.limits.align_yaw_s) {
+    const bool short_track =
+        acquisition_gate_on() && pad_tracked_s() < config_.acquisition.tracked_s;
+    return location_failed(short_track
+                               ? "yaw alignment timed out, the pad tracked only " +
+                                     fixed(static_cast<double>(pad_tracked_s()), 1) + " s of " +
+                                     fixed(static_cast<double>(config_.acquisition.tracked_s), 1) +
+                                     " s without a gap"
+                               : "yaw alignment timed out");
+  }
   if (!pad_fresh()) return enter(State::kSearch, "pad lost during yaw alignment");
   const Vec3f target = hover_point_over_pad();
   const float yaw_target = wrap_pi(pad_->pad_yaw_rad);

@@ -90,6 +90,20 @@ TEST_F(MissionAcquisition, GateModeOverridesTheProfile) {
   EXPECT_GE(time_of_entry(fc, State::kPrecisionLand), steady_us + 3'900'000U);
 }
 
+TEST_F(MissionAcquisition, APadThatNeverStaysInViewFailsTheLocationAndSaysWhy) {
+  c.locations.resize(1);
+  c.limits.align_yaw_s = 6.0F;
+  Mission& m = build();
+  fc.autopilot = Autopilot::kArduPilot;
+  testing::start(fc, m);
+  flicker_then_steady(fc, m, 30.0F);  // longer than the limit: the limit ends it
+  EXPECT_EQ(time_of_entry(fc, State::kPrecisionLand), 0U);
+  ASSERT_TRUE(fc.run(m, 600.0F));
+  EXPECT_EQ(m.outcomes()[0].result, LocationOutcome::Result::kSkipped);
+  EXPECT_NE(m.outcomes()[0].reason.find("the pad tracked only"), std::string::npos)
+      << m.outcomes()[0].reason;
+}
+
 TEST_F(MissionAcquisition, FcTargetLostInLandGoesBackToGuidedAndRetries) {
   c.locations.resize(1);
   Mission& m = build();
