@@ -21,6 +21,7 @@
 
 #include <csignal>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -35,6 +36,10 @@
 namespace perch::companion {
 
 namespace {
+
+// A camera or serial device that is absent or silent at start: the service
+// restarts (the device may appear), unlike exit 2 (bad options or files).
+constexpr int kExitDeviceMissing = 3;
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) {
@@ -203,12 +208,17 @@ int mission_command(int argc, char** argv) {
   auto serial = SerialLink::open(opt->serial, opt->baud, log);
   if (!serial) {
     log(serial.error());
-    return 2;
+    // Not there (yet: a USB serial adapter may enumerate late) is exit 3;
+    // a path that is no serial device is a bad option.
+    std::error_code ec;
+    return std::filesystem::exists(opt->serial, ec) ? 2 : kExitDeviceMissing;
   }
   auto source = open_source(opt->camera);
   if (!source) {
+    // A camera device that is not there (yet) is exit 3, which the service
+    // restarts; a file or folder that cannot be read is a bad option.
     log(source.error());
-    return 2;
+    return names_camera_device(opt->camera) ? kExitDeviceMissing : 2;
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -223,7 +233,7 @@ int mission_command(int argc, char** argv) {
     const CaptureStats st = capture.stats();
     log(opt->camera + ": " +
         (st.last_error.empty() ? std::string("no frame within 10 s") : st.last_error));
-    return 2;
+    return kExitDeviceMissing;
   }
   auto fitted =
       fit_calibration(config->calib, frame->gray.cols, frame->gray.rows,

@@ -179,8 +179,10 @@ int run_command(int argc, char** argv) {
   if (*signing) log(describe_signing(*args, **signing));
   auto source = open_source(args->get("camera"));
   if (!source) {
+    // A device that is not there (yet) is a camera failure, restarted by the
+    // service; a file or folder that cannot be read is a bad option.
     log(source.error());
-    return 2;
+    return names_camera_device(args->get("camera")) ? kCameraFailed : kBadOption;
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

@@ -147,6 +147,12 @@ CameraIoOpen camera_io(std::string* error) {
 
 }  // namespace
 
+bool names_camera_device(const std::string& spec) {
+  if (spec.rfind("/dev/", 0) == 0) return true;
+  return !spec.empty() &&
+         std::all_of(spec.begin(), spec.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
 Expected<std::unique_ptr<FrameSource>> open_source(const std::string& spec,
                                                    const SourceOptions& options) {
   if (spec.rfind("unix:", 0) == 0) return open_channel(spec.substr(5), options.connect_timeout_ms);

@@ -116,6 +116,20 @@ TEST(Sources, ImageFolderIsReadInNameOrderAndStampedOnGrab) {
   EXPECT_FALSE(direct.ok());
 }
 
+// A device is what may appear later (exit 3 and a restart in run and
+// mission); a file or folder that cannot be read is a bad option (exit 2).
+TEST(Sources, NamesACameraDeviceOnlyForDevicePathsAndIndices) {
+  EXPECT_TRUE(names_camera_device("/dev/video0"));
+  EXPECT_TRUE(names_camera_device("/dev/v4l/by-id/usb-046d_C270-video-index0"));
+  EXPECT_TRUE(names_camera_device("0"));
+  EXPECT_TRUE(names_camera_device("12"));
+  EXPECT_FALSE(names_camera_device(""));
+  EXPECT_FALSE(names_camera_device("frames/"));
+  EXPECT_FALSE(names_camera_device("flight.mp4"));
+  EXPECT_FALSE(names_camera_device("unix:/run/perch/frames.sock"));
+  EXPECT_FALSE(names_camera_device("1a"));
+}
+
 TEST(Sources, MissingThingsGiveClearErrors) {
   auto dev = open_source("/dev/video97");
   ASSERT_FALSE(dev.ok());

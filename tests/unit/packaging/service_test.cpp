@@ -338,7 +338,8 @@ TEST(Version, ComesFromTheProjectVersion) {
 
 // perch-companion run --config as systemd starts it: READY=1, the console
 // into the log folder and the journal, each line a watchdog ping, then
-// STOPPING=1 (here the camera is missing, so run stops with status 2).
+// STOPPING=1 (here the camera device is missing, so run stops with status 3,
+// a camera failure, which the unit restarts: the camera may enumerate late).
 TEST(ServiceMain, RunWithConfigNotifiesLogsAndFeedsTheWatchdog) {
   const std::string dir = temp_dir();
   std::ofstream(dir + "/companion.yaml")
@@ -353,7 +354,7 @@ TEST(ServiceMain, RunWithConfigNotifiesLogsAndFeedsTheWatchdog) {
                                       "/companion.yaml; echo status=$?");
   ::unsetenv("NOTIFY_SOCKET");
   EXPECT_NE(out.find("no such device"), std::string::npos) << out;
-  EXPECT_NE(out.find("status=2"), std::string::npos) << out;
+  EXPECT_NE(out.find("status=3"), std::string::npos) << out;
   EXPECT_EQ(sock.receive().rfind("READY=1", 0), 0u);
   const std::string ping = sock.receive();
   EXPECT_EQ(ping.rfind("WATCHDOG=1\nSTATUS=perch-companion run: camera /dev/video-perch-none", 0),

@@ -203,12 +203,15 @@ TEST(MissionProgram, NamesWhatIsWrong) {
   struct Case {
     std::vector<std::string> args;
     std::string message;
+    int status = 2;  // a bad option or file
   };
   const std::vector<Case> cases = {
       {{"--camera", "x", "--fleet", fleet, "--vehicle", "uav1", "--log", "l"}, "needs --serial"},
+      // A device that is not there (yet) is 3: the service restarts it.
       {{"--serial", "/dev/nonexistent-tty", "--camera", "x", "--fleet", fleet, "--vehicle", "uav1",
         "--log", temp("l")},
-       "serial /dev/nonexistent-tty: no such device"},
+       "serial /dev/nonexistent-tty: no such device",
+       3},
       {{"--serial", "/dev/null", "--camera", "x", "--fleet", fleet, "--vehicle", "uav3", "--log",
         temp("l")},
        fleet + ": no vehicle 'uav3' (vehicles: uav1, uav2)"},
@@ -224,7 +227,7 @@ TEST(MissionProgram, NamesWhatIsWrong) {
     waitpid(c.pid, &status, 0);
     std::string err;
     drain(c.err, err);
-    EXPECT_EQ(WEXITSTATUS(status), 2) << k.message;
+    EXPECT_EQ(WEXITSTATUS(status), k.status) << k.message;
     EXPECT_EQ(err, "perch-companion mission: " + k.message + "\n");
   }
 }

@@ -56,6 +56,11 @@ struct SourceOptions {
 Expected<std::unique_ptr<FrameSource>> open_source(const std::string& spec,
                                                    const SourceOptions& options = {});
 
+// True when `spec` names a camera device (/dev/... or a V4L2 index), whose
+// failure to open can be cured by waiting (a USB camera that enumerates
+// after the service starts), unlike a misspelt file or folder.
+bool names_camera_device(const std::string& spec);
+
 // CLOCK_MONOTONIC in microseconds: the companion's time base.
 int64_t monotonic_us();
 
