@@ -47,3 +47,10 @@ target_include_directories(vision_insns PRIVATE ${PERCH_SOURCE_DIR}/tests/unit/c
 target_link_libraries(vision_insns PRIVATE perch::companion_link perch::companion_vision
                       perch::render)
 perch_target_warnings(vision_insns)
+
+# Renderer and pose-solver output, hashed, for before/after identity checks
+# of a refactoring: build/bin/identity_hashes > before.txt (identity_hashes.cpp).
+add_executable(identity_hashes identity_hashes.cpp)
+target_include_directories(identity_hashes PRIVATE ${PERCH_SOURCE_DIR}/tests/unit/companion)
+target_link_libraries(identity_hashes PRIVATE perch::companion_vision perch::render)
+perch_target_warnings(identity_hashes)
