@@ -35,6 +35,7 @@ target_include_directories(perch_companion_service_config PUBLIC src)
 target_link_libraries(perch_companion_service_config PUBLIC perch::companion_config
                       PRIVATE perch::util_yaml perch::mavlink_keys Threads::Threads)
 perch_target_warnings(perch_companion_service_config)
-target_sources(perch-companion PRIVATE src/service_main.cpp src/doctor_command.cpp)
+target_sources(perch-companion PRIVATE src/service_main.cpp src/doctor_command.cpp
+               src/doctor_link.cpp)
 target_link_libraries(perch-companion PRIVATE perch::companion_service_config
                       perch::companion_padtools)
