@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdio>
+#include <type_traits>
 
 #include "perch/companion/calibration.hpp"
 #include "perch/companion/mount.hpp"
@@ -341,6 +342,17 @@ TEST(ExpectedDeathTest, ValueOfAnErrorAbortsWithTheMessage) {
   const util::Expected<int> e = util::make_error("p.yaml", 3, "tags[0].id", "required key missing");
   EXPECT_EQ(e.error(), "p.yaml:3: tags[0].id: required key missing");
   EXPECT_DEATH((void)e.value(), "value\\(\\) of a failed Expected: p.yaml:3: tags\\[0\\].id");
+}
+
+// The companion's Expected is util's (it was a copy whose value() on an
+// error was undefined behaviour): a loader's failure is checked too.
+TEST(ExpectedDeathTest, TheCompanionsExpectedIsUtils) {
+  static_assert(std::is_same_v<Expected<PadLayout>, util::Expected<PadLayout>>);
+  static_assert(std::is_same_v<Error, util::Error>);
+  const Expected<PadLayout> missing = load_pad("/nonexistent/pad.yaml");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_DEATH((void)missing->tags.size(),
+               "value\\(\\) of a failed Expected: /nonexistent/pad.yaml");
 }
 
 }  // namespace

@@ -1,47 +1,18 @@
-// Errors as values for the companion: a result is either a value or an error
-// message that names what was wrong and where (file, line, key).
+// The companion's names for perch::util's errors as values
+// (companion/util/include/perch/util/expected.hpp): one Expected<T> and one
+// Error{file, line, key, problem} for every host-side component, where
+// value() on an error prints it and aborts (never undefined behaviour).
 #pragma once
 
-#include <optional>
-#include <string>
-#include <utility>
+#include "perch/util/expected.hpp"
 
 namespace perch::companion {
 
-struct Error {
-  std::string message;
-};
-
-template <class T>
-class Expected {
- public:
-  Expected(T value) : value_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
-  Expected(Error error) : error_(std::move(error.message)) {}  // NOLINT
-
-  bool ok() const { return value_.has_value(); }
-  explicit operator bool() const { return ok(); }
-  const T& value() const& { return *value_; }
-  T& value() & { return *value_; }
-  T&& value() && { return std::move(*value_); }
-  const T* operator->() const { return &*value_; }
-  T* operator->() { return &*value_; }
-  const T& operator*() const { return *value_; }
-  const std::string& error() const { return error_; }
-
- private:
-  std::optional<T> value_;
-  std::string error_;
-};
-
-inline Error make_error(std::string message) {
-  return Error{std::move(message)};
-}
-
-// For operations that return nothing but may fail.
-struct Done {};
-using Status = Expected<Done>;
-inline Status ok_status() {
-  return Done{};
-}
+using util::Done;
+using util::Error;
+using util::Expected;
+using util::make_error;
+using util::ok_status;
+using util::Status;
 
 }  // namespace perch::companion
