@@ -18,7 +18,7 @@ add_library(perch_modal
   src/welch.cpp)
 target_include_directories(perch_modal PUBLIC include)
 target_include_directories(perch_modal SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(perch_modal PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+target_link_libraries(perch_modal PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json perch::util
                       PRIVATE ${OpenCV_LIBS})
 perch_target_warnings(perch_modal)
 

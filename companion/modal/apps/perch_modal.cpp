@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
   std::vector<pm::Record> records;
   for (const std::string& p : record_paths) {
     pm::Result<pm::Record> r = pm::load_record(p);
-    if (!r.ok()) return fail(r.error().message);
+    if (!r.ok()) return fail(r.error());
     records.push_back(std::move(r).value());
   }
   if (resolution_hz > 0.0) {
@@ -192,13 +192,13 @@ int main(int argc, char** argv) {
   pm::PositionMap positions;
   if (!positions_path.empty()) {
     pm::Result<pm::PositionMap> p = pm::load_positions(positions_path);
-    if (!p.ok()) return fail(p.error().message);
+    if (!p.ok()) return fail(p.error());
     positions = p.value();
   }
   if (!mission_logs.empty()) {
     if (!positions_path.empty()) return fail("give --positions or --mission-log, not both");
     pm::Result<pm::MissionPositions> m = pm::load_mission_logs(mission_logs);
-    if (!m.ok()) return fail(m.error().message);
+    if (!m.ok()) return fail(m.error());
     // The pads' landing points: the positions in the records' headers (the nominal pads).
     pm::PositionMap pads;
     for (const pm::Record& r : records) {
@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
         pads.emplace(s.location, s.pos_along_beam_m);
     }
     const pm::Result<pm::PositionMap> registered = pm::registered_positions(m.value(), pads);
-    if (!registered.ok()) return fail(registered.error().message);
+    if (!registered.ok()) return fail(registered.error());
     const bool landed = mission_positions == "landed";
     positions = landed ? m.value().landed : registered.value();
     if (positions.empty()) {
@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
     o.positions_source = std::string("mission log (") + mission_positions + ")";
   }
   const pm::Result<pm::ModalAnalysis> a = pm::analyse(records, positions, o);
-  if (!a.ok()) return fail(a.error().message);
+  if (!a.ok()) return fail(a.error());
   std::cout << pm::summary_table(a.value());
   if (out_dir.empty()) return 0;
 

@@ -207,7 +207,7 @@ int run_plan(int argc, char** argv) {
   if (!prior_path.empty()) {
     if (!locations_m.empty()) return fail("plan: give --prior or --locations-m, not both");
     Result<PriorFile> p = load_prior(prior_path);
-    if (!p.ok()) return fail(p.error().message);
+    if (!p.ok()) return fail(p.error());
     r.pads = p.value().pads;
     r.pos_m = p.value().pos_m;
     r.modes = p.value().modes;
@@ -234,7 +234,7 @@ int run_plan(int argc, char** argv) {
   }
 
   const Result<LayoutPlan> plan = plan_layout(r);
-  if (!plan.ok()) return fail("plan: " + plan.error().message);
+  if (!plan.ok()) return fail("plan: " + plan.error());
   const LayoutPlan& p = plan.value();
   std::vector<std::vector<int>> setups;
   for (const PlannedSetup& s : p.setups)
@@ -267,7 +267,7 @@ int run_plan(int argc, char** argv) {
   j["reason"] = p.reason;
   for (const auto& layout : compare) {
     const Result<std::vector<ModeForecast>> f = forecast_layout(r, layout);
-    if (!f.ok()) return fail("plan: --compare " + setups_arg(layout) + ": " + f.error().message);
+    if (!f.ok()) return fail("plan: --compare " + setups_arg(layout) + ": " + f.error());
     std::printf("layout %s:\n", setups_arg(layout).c_str());
     print_forecast(f.value());
     j["compared"].push_back({{"setups", layout}, {"forecast", to_json(f.value())}});

@@ -140,25 +140,25 @@ Result<LayoutDecision> decide_next_setup(const AdaptiveRequest& q) {
   for (size_t i = 0; i < r.pads.size(); ++i)
     row[r.pads[i]] = static_cast<Eigen::Index>(i);
   if (r.pos_m.size() != r.pads.size() || r.prior.rows() != static_cast<Eigen::Index>(r.pads.size()))
-    return Error{"the candidates' positions or prior do not match the pads"};
+    return make_error("the candidates' positions or prior do not match the pads");
   std::set<int> occupied;
   for (const auto& [name, pad] : q.vehicle_pad) {
     if (pad == 0) continue;  // at home
     if (row.count(pad) == 0)
-      return Error{"vehicle " + name + " stands on pad " + std::to_string(pad) +
-                   ", not a candidate"};
+      return make_error("vehicle " + name + " stands on pad " + std::to_string(pad) +
+                        ", not a candidate");
     if (!occupied.insert(pad).second)
-      return Error{"vehicle " + name + ": pad " + std::to_string(pad) + " has two vehicles"};
+      return make_error("vehicle " + name + ": pad " + std::to_string(pad) + " has two vehicles");
   }
   if (static_cast<int>(q.vehicle_pad.size()) < r.sensors) {
-    return Error{std::to_string(q.vehicle_pad.size()) + " vehicles for " +
-                 std::to_string(r.sensors) + " sensors per setup"};
+    return make_error(std::to_string(q.vehicle_pad.size()) + " vehicles for " +
+                      std::to_string(r.sensors) + " sensors per setup");
   }
   for (size_t k = 0; k < q.measured.size(); ++k) {
     for (int pad : q.measured[k]) {
       if (row.count(pad) == 0)
-        return Error{"measured setup " + std::to_string(k + 1) + ": pad " + std::to_string(pad) +
-                     " is not a candidate"};
+        return make_error("measured setup " + std::to_string(k + 1) + ": pad " +
+                          std::to_string(pad) + " is not a candidate");
     }
   }
 
@@ -232,7 +232,7 @@ Result<LayoutDecision> decide_next_setup(const AdaptiveRequest& q) {
     const Result<std::vector<ModeForecast>> f = forecast_layout(r, all);
     if (f.ok()) d.forecast = f.value();
     why << "no layout of the remaining pads makes every mode identifiable ("
-        << (plan.ok() ? std::string("empty plan") : plan.error().message)
+        << (plan.ok() ? std::string("empty plan") : plan.error())
         << "); sweep goes on with reference pad " << ref << " (smallest amplitude " << best << ")";
   }
   d.setup = static_cast<int>(q.measured.size()) + 1;

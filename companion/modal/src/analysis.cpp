@@ -172,7 +172,7 @@ void modal_levels(const std::vector<SetupSpectrum>& setups, const std::vector<do
 
 Result<ModalAnalysis> analyse(const std::vector<Record>& records, const PositionMap& positions,
                               const AnalysisOptions& o) {
-  if (records.empty()) return Error{"no record given"};
+  if (records.empty()) return make_error("no record given");
   ModalAnalysis out;
   out.sample_rate_hz = records.front().sample_rate_hz;
   std::map<int, std::pair<double, std::string>> pos;
@@ -181,7 +181,7 @@ Result<ModalAnalysis> analyse(const std::vector<Record>& records, const Position
       std::ostringstream os;
       os << r.source << ": sample rate " << r.sample_rate_hz << " Hz differs from "
          << records.front().source << " (" << out.sample_rate_hz << " Hz)";
-      return Error{os.str()};
+      return make_error(os.str());
     }
     for (const SensorInfo& s : r.sensors) {
       if (pos.count(s.location) == 0) pos[s.location] = {s.pos_along_beam_m, "record header"};
@@ -199,14 +199,14 @@ Result<ModalAnalysis> analyse(const std::vector<Record>& records, const Position
       std::ostringstream os;
       os << "location " << loc << ": position " << p.first << " m (" << p.second
          << ") is outside the beam (0, " << o.theory.length_m << ")";
-      return Error{os.str()};
+      return make_error(os.str());
     }
   }
 
   for (const Record& r : records) {
     Result<CrossSpectrum> csd = welch_csd(r.acc_mps2, r.sample_rate_hz, o.welch);
     if (!csd.ok())
-      return Error{r.source + ":" + std::to_string(r.last_line) + ": " + csd.error().message};
+      return make_error(r.source + ":" + std::to_string(r.last_line) + ": " + csd.error());
     SetupSpectrum s;
     s.source = r.source;
     s.setup = r.setup;
@@ -223,7 +223,7 @@ Result<ModalAnalysis> analyse(const std::vector<Record>& records, const Position
   out.s1_mean /= static_cast<double>(out.setups.size());
 
   const std::vector<Peak> peaks = pick_peaks(f, out.s1_mean, o.peaks);
-  if (peaks.empty()) return Error{"no spectral peak found (check bands and prominence)"};
+  if (peaks.empty()) return make_error("no spectral peak found (check bands and prominence)");
 
   // Pass 1: per setup and mode, frequency, damping, bell fit and the peak vector.
   const double df = out.resolution_hz;
@@ -354,7 +354,7 @@ Result<ModalAnalysis> analyse(const std::vector<Record>& records, const Position
     mode.freq_hz = f_sum / static_cast<double>(est[p].size());
     if (mode.damping_setups > 0) mode.damping_ratio /= mode.damping_setups;
     Result<StitchedShape> st = stitch(shapes, o.weak_reference);
-    if (!st.ok()) return Error{"mode " + std::to_string(mode.index) + ": " + st.error().message};
+    if (!st.ok()) return make_error("mode " + std::to_string(mode.index) + ": " + st.error());
     mode.stitched = std::move(st).value();
     for (size_t k = 0; k < mode.stitched.weak_reference.size(); ++k) {
       if (mode.stitched.sign_undetermined[k]) {

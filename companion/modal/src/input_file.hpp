@@ -25,11 +25,11 @@ inline std::optional<Error> open_input(const std::string& path, std::uintmax_t m
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
   if (!ec && bytes > max_bytes) {
-    return Error{path + ": " + std::to_string(bytes) + " bytes, more than the " +
-                 std::to_string(max_bytes >> 20) + " MiB such a file may have"};
+    return make_error(path + ": " + std::to_string(bytes) + " bytes, more than the " +
+                      std::to_string(max_bytes >> 20) + " MiB such a file may have");
   }
   in.open(path);
-  if (!in) return Error{path + ": cannot open"};
+  if (!in) return make_error(path + ": cannot open");
   return std::nullopt;
 }
 

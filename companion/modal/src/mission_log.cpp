@@ -31,8 +31,8 @@ int location_id(const json& v) {
 
 // One key that must be a number; the error names the key.
 Result<double> number(const json& j, const char* key) {
-  if (!j.contains(key)) return Error{std::string("missing key \"") + key + "\""};
-  if (!j[key].is_number()) return Error{std::string("key \"") + key + "\" is not a number"};
+  if (!j.contains(key)) return make_error(std::string("missing key \"") + key + "\"");
+  if (!j[key].is_number()) return make_error(std::string("key \"") + key + "\" is not a number");
   return j[key].get<double>();
 }
 
@@ -41,11 +41,11 @@ Result<double> number(const json& j, const char* key) {
 Result<bool> add_registration(const json& r, MissionPositions* out) {
   if (!r.contains("sensor_pad_m") || r["sensor_pad_m"].is_null()) return false;
   const int id = r.contains("pad") ? location_id(r["pad"]) : 0;
-  if (id == 0) return Error{"registration without a \"pad\" (\"L<n>\" or an integer >= 1)"};
+  if (id == 0) return make_error("registration without a \"pad\" (\"L<n>\" or an integer >= 1)");
   const json& p = r["sensor_pad_m"];
   if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
       !p[2].is_number()) {
-    return Error{"key \"sensor_pad_m\" must be [x, y, z] (m) or null"};
+    return make_error("key \"sensor_pad_m\" must be [x, y, z] (m) or null");
   }
   out->registered_offset_m[id] = p[0].get<double>();
   out->registered.erase(id);
@@ -53,15 +53,16 @@ Result<bool> add_registration(const json& r, MissionPositions* out) {
 }
 
 Result<bool> add_summary(const json& j, MissionPositions* out) {
-  if (!j["locations"].is_array()) return Error{"key \"locations\" must be an array"};
+  if (!j["locations"].is_array()) return make_error("key \"locations\" must be an array");
   for (size_t i = 0; i < j["locations"].size(); ++i) {
     const json& l = j["locations"][i];
     const std::string where = "locations[" + std::to_string(i) + "]";
-    if (!l.is_object()) return Error{where + ": not an object"};
+    if (!l.is_object()) return make_error(where + ": not an object");
     if (!l.contains("registration") || l["registration"].is_null()) continue;
-    if (!l["registration"].is_object()) return Error{where + ": \"registration\" not an object"};
+    if (!l["registration"].is_object())
+      return make_error(where + ": \"registration\" not an object");
     const Result<bool> r = add_registration(l["registration"], out);
-    if (!r.ok()) return Error{where + ".registration: " + r.error().message};
+    if (!r.ok()) return make_error(where + ".registration: " + r.error());
   }
   return true;
 }
@@ -77,13 +78,13 @@ Result<bool> add_record(const json& j, MissionPositions* out) {
   if (event != "landed" && event != "registered") return false;
   const int id = j.contains("location") ? location_id(j["location"]) : 0;
   if (id == 0) {
-    return Error{
+    return make_error(
         "\"" + event +
-        "\" without a \"location\" (an integer >= 1, or \"L<n>\" as in the mission files)"};
+        "\" without a \"location\" (an integer >= 1, or \"L<n>\" as in the mission files)");
   }
   const bool landed = event == "landed";
   const Result<double> x = number(j, landed ? "true_pos_along_beam_m" : "pos_along_beam_m");
-  if (!x.ok()) return x.error();
+  if (!x.ok()) return x.error_detail();
   (landed ? out->landed : out->registered)[id] = x.value();
   if (!landed) out->registered_offset_m.erase(id);
   return true;
@@ -102,13 +103,13 @@ Result<MissionPositions> parse_mission_log(std::istream& in, const std::string& 
     if (doc.contains("format")) {
       std::istringstream again(text);
       Result<PositionMap> p = parse_positions(again, source);
-      if (!p.ok()) return p.error();
+      if (!p.ok()) return p.error_detail();
       out.registered = p.value();
       return out;
     }
     if (doc.contains("locations") && !doc.contains("event")) {
       const Result<bool> r = add_summary(doc, &out);
-      if (!r.ok()) return Error{source + ": " + r.error().message};
+      if (!r.ok()) return make_error(source + ": " + r.error());
       return out;
     }
   }
@@ -119,9 +120,9 @@ Result<MissionPositions> parse_mission_log(std::istream& in, const std::string& 
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::string where = source + ":" + std::to_string(line_no) + ": ";
     const json j = json::parse(line, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) return Error{where + "not a JSON object"};
+    if (j.is_discarded() || !j.is_object()) return make_error(where + "not a JSON object");
     const Result<bool> r = add_record(j, &out);
-    if (!r.ok()) return Error{where + r.error().message};
+    if (!r.ok()) return make_error(where + r.error());
   }
   return out;
 }
@@ -132,7 +133,7 @@ Result<MissionPositions> load_mission_logs(const std::vector<std::string>& paths
     std::ifstream in;
     if (auto e = open_input(path, kMaxSmallInputBytes, in)) return *e;
     Result<MissionPositions> one = parse_mission_log(in, path);
-    if (!one.ok()) return one.error();
+    if (!one.ok()) return one.error_detail();
     for (const auto& [id, x] : one.value().registered) {
       all.registered[id] = x;
       all.registered_offset_m.erase(id);
@@ -152,8 +153,8 @@ Result<PositionMap> registered_positions(const MissionPositions& m, const Positi
   for (const auto& [id, x] : m.registered_offset_m) {
     const auto it = pad_pos_m.find(id);
     if (it == pad_pos_m.end()) {
-      return Error{"registration on pad L" + std::to_string(id) + ": location " +
-                   std::to_string(id) + " has no known pad position"};
+      return make_error("registration on pad L" + std::to_string(id) + ": location " +
+                        std::to_string(id) + " has no known pad position");
     }
     out[id] = it->second + x;
   }

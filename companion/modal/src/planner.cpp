@@ -30,39 +30,39 @@ Eigen::MatrixXd normalised(const Eigen::MatrixXd& prior) {
 
 Result<std::map<int, Eigen::Index>> index_pads(const PlanRequest& r) {
   const auto n = static_cast<Eigen::Index>(r.pads.size());
-  if (n == 0) return Error{"no candidate pad"};
+  if (n == 0) return make_error("no candidate pad");
   if (static_cast<Eigen::Index>(r.pos_m.size()) != n) {
-    return Error{"pos_m has " + std::to_string(r.pos_m.size()) + " entries for " +
-                 std::to_string(n) + " pads"};
+    return make_error("pos_m has " + std::to_string(r.pos_m.size()) + " entries for " +
+                      std::to_string(n) + " pads");
   }
   if (r.prior.rows() != n) {
-    return Error{"prior has " + std::to_string(r.prior.rows()) + " rows for " + std::to_string(n) +
-                 " pads"};
+    return make_error("prior has " + std::to_string(r.prior.rows()) + " rows for " +
+                      std::to_string(n) + " pads");
   }
   if (r.prior.cols() != static_cast<Eigen::Index>(r.modes.size()) || r.modes.empty()) {
-    return Error{"prior has " + std::to_string(r.prior.cols()) + " columns for " +
-                 std::to_string(r.modes.size()) + " target modes"};
+    return make_error("prior has " + std::to_string(r.prior.cols()) + " columns for " +
+                      std::to_string(r.modes.size()) + " target modes");
   }
-  if (!r.prior.allFinite()) return Error{"prior has a non-finite amplitude"};
-  if (r.sensors < 2) return Error{"sensors " + std::to_string(r.sensors) + ": at least 2"};
+  if (!r.prior.allFinite()) return make_error("prior has a non-finite amplitude");
+  if (r.sensors < 2) return make_error("sensors " + std::to_string(r.sensors) + ": at least 2");
   if (!(r.entry_sigma > 0.0) || !std::isfinite(r.entry_sigma)) {
-    return Error{"entry_sigma must be > 0"};
+    return make_error("entry_sigma must be > 0");
   }
-  if (!(r.z_min > 0.0) || !std::isfinite(r.z_min)) return Error{"z_min must be > 0"};
+  if (!(r.z_min > 0.0) || !std::isfinite(r.z_min)) return make_error("z_min must be > 0");
   std::map<int, Eigen::Index> index;
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isfinite(r.pos_m[static_cast<size_t>(i)])) {
-      return Error{"pad " + std::to_string(r.pads[static_cast<size_t>(i)]) +
-                   ": position not finite"};
+      return make_error("pad " + std::to_string(r.pads[static_cast<size_t>(i)]) +
+                        ": position not finite");
     }
     if (!index.emplace(r.pads[static_cast<size_t>(i)], i).second) {
-      return Error{"pad " + std::to_string(r.pads[static_cast<size_t>(i)]) + " listed twice"};
+      return make_error("pad " + std::to_string(r.pads[static_cast<size_t>(i)]) + " listed twice");
     }
   }
   for (Eigen::Index m = 0; m < r.prior.cols(); ++m) {
     if (!(r.prior.col(m).cwiseAbs().maxCoeff() > 0.0)) {
-      return Error{"mode " + std::to_string(r.modes[static_cast<size_t>(m)]) +
-                   ": prior is zero at every pad"};
+      return make_error("mode " + std::to_string(r.modes[static_cast<size_t>(m)]) +
+                        ": prior is zero at every pad");
     }
   }
   return index;
@@ -176,12 +176,12 @@ Eigen::MatrixXd beam_prior(const BeamTheory& beam, const std::vector<double>& po
 Result<std::vector<ModeForecast>> forecast_layout(const PlanRequest& request,
                                                   const std::vector<std::vector<int>>& setups) {
   const Result<std::map<int, Eigen::Index>> index = index_pads(request);
-  if (!index.ok()) return index.error();
+  if (!index.ok()) return index.error_detail();
   for (size_t k = 0; k < setups.size(); ++k) {
     for (int pad : setups[k]) {
       if (index.value().count(pad) == 0) {
-        return Error{"setup " + std::to_string(k + 1) + ": pad " + std::to_string(pad) +
-                     " is not a candidate"};
+        return make_error("setup " + std::to_string(k + 1) + ": pad " + std::to_string(pad) +
+                          " is not a candidate");
       }
     }
   }
@@ -190,20 +190,20 @@ Result<std::vector<ModeForecast>> forecast_layout(const PlanRequest& request,
 
 Result<LayoutPlan> plan_layout(const PlanRequest& r) {
   const Result<std::map<int, Eigen::Index>> indexed = index_pads(r);
-  if (!indexed.ok()) return indexed.error();
+  if (!indexed.ok()) return indexed.error_detail();
   const std::map<int, Eigen::Index>& index = indexed.value();
   const Eigen::MatrixXd phi = normalised(r.prior);
 
   std::set<int> measured;
   for (size_t k = 0; k < r.already.size(); ++k) {
     if (static_cast<int>(r.already[k].size()) > r.sensors) {
-      return Error{"already-measured setup " + std::to_string(k + 1) + " has more pads than " +
-                   std::to_string(r.sensors) + " sensors"};
+      return make_error("already-measured setup " + std::to_string(k + 1) + " has more pads than " +
+                        std::to_string(r.sensors) + " sensors");
     }
     for (int pad : r.already[k]) {
       if (index.count(pad) == 0) {
-        return Error{"already-measured setup " + std::to_string(k + 1) + ": pad " +
-                     std::to_string(pad) + " is not a candidate"};
+        return make_error("already-measured setup " + std::to_string(k + 1) + ": pad " +
+                          std::to_string(pad) + " is not a candidate");
       }
       measured.insert(pad);
     }
@@ -267,10 +267,10 @@ Result<LayoutPlan> plan_layout(const PlanRequest& r) {
     });
   }
   if (budget <= 0) {
-    return Error{"more than " + std::to_string(r.max_candidate_sets) +
-                 " reference sets to try: fewer candidate pads or more sensors per setup"};
+    return make_error("more than " + std::to_string(r.max_candidate_sets) +
+                      " reference sets to try: fewer candidate pads or more sensors per setup");
   }
-  if (!have) return Error{"no reference set: " + std::to_string(eligible.size()) + " pads"};
+  if (!have) return make_error("no reference set: " + std::to_string(eligible.size()) + " pads");
   if (!best.identifiable) {
     std::ostringstream os;
     os << "no reference set of up to " << (r.sensors - 1)
@@ -278,7 +278,7 @@ Result<LayoutPlan> plan_layout(const PlanRequest& r) {
     for (const ModeForecast& f : best.modes) {
       if (!f.identifiable) os << " mode " << f.mode << " best margin " << f.sign_margin << ";";
     }
-    return Error{os.str()};
+    return make_error(os.str());
   }
   LayoutPlan plan;
   plan.references = best.references;
@@ -326,7 +326,7 @@ Result<PriorFile> parse_prior(std::istream& in, const std::string& path) {
       if (line_no == 1) magic = line == "# perch-mode-prior v1";
       continue;
     }
-    if (!magic) return Error{path + ":1: not a perch-mode-prior v1 file (first line)"};
+    if (!magic) return make_error(path + ":1: not a perch-mode-prior v1 file (first line)");
     std::vector<std::string> cells;
     std::stringstream ss(line);
     std::string cell;
@@ -334,26 +334,26 @@ Result<PriorFile> parse_prior(std::istream& in, const std::string& path) {
       cells.push_back(cell);
     if (!header) {
       if (cells.size() < 3 || cells[0] != "pad" || cells[1] != "pos_m") {
-        return Error{where + "header must be pad,pos_m,mode_<n>,..."};
+        return make_error(where + "header must be pad,pos_m,mode_<n>,...");
       }
       for (size_t c = 2; c < cells.size(); ++c) {
         if (cells[c].rfind("mode_", 0) != 0)
-          return Error{where + "column \"" + cells[c] + "\": expected mode_<n>"};
+          return make_error(where + "column \"" + cells[c] + "\": expected mode_<n>");
         try {
           size_t used = 0;
           const int n = std::stoi(cells[c].substr(5), &used);
           if (used != cells[c].size() - 5 || n < 1) throw std::invalid_argument("mode");
           out.modes.push_back(n);
         } catch (const std::exception&) {
-          return Error{where + "column \"" + cells[c] + "\": mode number >= 1 expected"};
+          return make_error(where + "column \"" + cells[c] + "\": mode number >= 1 expected");
         }
       }
       header = true;
       continue;
     }
     if (cells.size() != out.modes.size() + 2) {
-      return Error{where + std::to_string(cells.size()) + " columns, header has " +
-                   std::to_string(out.modes.size() + 2)};
+      return make_error(where + std::to_string(cells.size()) + " columns, header has " +
+                        std::to_string(out.modes.size() + 2));
     }
     std::vector<double> values;
     for (size_t c = 0; c < cells.size(); ++c) {
@@ -363,19 +363,19 @@ Result<PriorFile> parse_prior(std::istream& in, const std::string& path) {
         if (used != cells[c].size() || !std::isfinite(v)) throw std::invalid_argument("v");
         values.push_back(v);
       } catch (const std::exception&) {
-        return Error{where + "column " + std::to_string(c + 1) + ": \"" + cells[c] +
-                     "\" is not a finite number"};
+        return make_error(where + "column " + std::to_string(c + 1) + ": \"" + cells[c] +
+                          "\" is not a finite number");
       }
     }
     if (values[0] != std::floor(values[0]) || values[0] < 1 || values[0] > 1e6) {
-      return Error{where + "pad id must be an integer in [1, 1000000]"};
+      return make_error(where + "pad id must be an integer in [1, 1000000]");
     }
     out.pads.push_back(static_cast<int>(values[0]));
     out.pos_m.push_back(values[1]);
     rows.push_back(std::vector<double>(values.begin() + 2, values.end()));
   }
-  if (!magic) return Error{path + ":1: not a perch-mode-prior v1 file (first line)"};
-  if (rows.empty()) return Error{path + ": no pad rows"};
+  if (!magic) return make_error(path + ":1: not a perch-mode-prior v1 file (first line)");
+  if (rows.empty()) return make_error(path + ": no pad rows");
   out.prior.resize(static_cast<Eigen::Index>(rows.size()),
                    static_cast<Eigen::Index>(out.modes.size()));
   for (size_t i = 0; i < rows.size(); ++i) {

@@ -88,7 +88,7 @@ Result<Record> parse_record(std::istream& in, const std::string& source) {
   rec.source = source;
   int line_no = 0;
   auto fail = [&](const std::string& why) {
-    return Error{source + ":" + std::to_string(line_no) + ": " + why};
+    return make_error(source + ":" + std::to_string(line_no) + ": " + why);
   };
   std::string line;
   bool have_format = false, have_columns = false;

@@ -76,7 +76,7 @@ ReferenceFit fit_reference(const SetupShape& s, const std::map<int, Placed>& glo
 }  // namespace
 
 Result<StitchedShape> stitch(const std::vector<SetupShape>& setups, double weak_reference) {
-  if (setups.empty()) return Error{"no setup to stitch"};
+  if (setups.empty()) return make_error("no setup to stitch");
   const size_t n = setups.size();
   StitchedShape out;
   out.scale.assign(n, 0.0);
@@ -92,7 +92,8 @@ Result<StitchedShape> stitch(const std::vector<SetupShape>& setups, double weak_
   bool power_known = true, power_se_known = true, se_known = true;
   for (const SetupShape& s : setups) {
     if (static_cast<size_t>(s.shape.size()) != s.locations.size()) {
-      return Error{"setup " + std::to_string(s.setup) + ": shape and locations differ in size"};
+      return make_error("setup " + std::to_string(s.setup) +
+                        ": shape and locations differ in size");
     }
     power_known = power_known && s.modal_amplitude > 0.0;
     power_se_known = power_se_known && s.log_amplitude_stderr > 0.0;
@@ -118,7 +119,7 @@ Result<StitchedShape> stitch(const std::vector<SetupShape>& setups, double weak_
   auto absolute = [&](size_t k) { return setups[k].modal_amplitude / setups[k].shape.norm(); };
 
   const double max0 = setups[0].shape.cwiseAbs().maxCoeff();
-  if (!(max0 > 0.0)) return Error{"setup " + std::to_string(setups[0].setup) + ": zero shape"};
+  if (!(max0 > 0.0)) return make_error("setup " + std::to_string(setups[0].setup) + ": zero shape");
   place(0, 1.0 / max0);
   out.reference_scale[0] = out.scale[0];
   out.reference_strength[0] = 1.0;
@@ -135,8 +136,8 @@ Result<StitchedShape> stitch(const std::vector<SetupShape>& setups, double weak_
       out.weak_reference[k] = out.reference_strength[k] < weak_reference;
       out.sign_undetermined[k] = se_known && r.num * r.num < 9.0 * r.var_num;
       if (!(r.den > 0.0) && !power_known) {
-        return Error{"setup " + std::to_string(setups[k].setup) +
-                     ": zero shape at the reference locations, cannot scale"};
+        return make_error("setup " + std::to_string(setups[k].setup) +
+                          ": zero shape at the reference locations, cannot scale");
       }
       const double c_ref = r.den > 0.0 ? r.num / r.den : 0.0;
       const double sign = r.num < 0.0 ? -1.0 : 1.0;
@@ -179,8 +180,8 @@ Result<StitchedShape> stitch(const std::vector<SetupShape>& setups, double weak_
     if (!progressed) {
       for (size_t k = 0; k < n; ++k) {
         if (!placed[k]) {
-          return Error{"setup " + std::to_string(setups[k].setup) +
-                       " shares no location with the other setups"};
+          return make_error("setup " + std::to_string(setups[k].setup) +
+                            " shares no location with the other setups");
         }
       }
     }

@@ -55,18 +55,18 @@ long required_samples(const WelchOptions& o) {
 
 Result<CrossSpectrum> welch_csd(const Eigen::MatrixXd& samples, double sample_rate_hz,
                                 const WelchOptions& o) {
-  if (o.segment_length < 8) return Error{"segment length must be at least 8 samples"};
-  if (!(o.overlap >= 0.0 && o.overlap < 1.0)) return Error{"overlap must be in [0, 1)"};
-  if (o.min_segments < 1) return Error{"min_segments must be >= 1"};
+  if (o.segment_length < 8) return make_error("segment length must be at least 8 samples");
+  if (!(o.overlap >= 0.0 && o.overlap < 1.0)) return make_error("overlap must be in [0, 1)");
+  if (o.min_segments < 1) return make_error("min_segments must be >= 1");
   const int hop = hop_of(o);
-  if (hop < 1) return Error{"overlap leaves no hop between segments"};
+  if (hop < 1) return make_error("overlap leaves no hop between segments");
   const long n = static_cast<long>(samples.rows());
   if (n < required_samples(o)) {
-    return Error{"record too short for the requested resolution: " + std::to_string(n) +
-                 " samples, segments of " + std::to_string(o.segment_length) + " (" +
-                 std::to_string(sample_rate_hz / o.segment_length) + " Hz) with " +
-                 std::to_string(o.min_segments) + " averages need " +
-                 std::to_string(required_samples(o))};
+    return make_error("record too short for the requested resolution: " + std::to_string(n) +
+                      " samples, segments of " + std::to_string(o.segment_length) + " (" +
+                      std::to_string(sample_rate_hz / o.segment_length) + " Hz) with " +
+                      std::to_string(o.min_segments) + " averages need " +
+                      std::to_string(required_samples(o)));
   }
   const int len = o.segment_length;
   const int lines = len / 2 + 1;

@@ -89,21 +89,20 @@ std::map<std::string, mission::LayoutOrder> LayoutStation::poll(
   std::string error;
   const modal::Result<int> measured = survey_.measure(setup);
   if (!measured.ok())
-    error =
-        "setup " + std::to_string(survey_.setups().size() + 1) + ": " + measured.error().message;
+    error = "setup " + std::to_string(survey_.setups().size() + 1) + ": " + measured.error();
   modal::Result<modal::LayoutDecision> decision =
       error.empty() ? survey_.decide(vehicle_pad)
-                    : modal::Result<modal::LayoutDecision>(modal::Error{error});
+                    : modal::Result<modal::LayoutDecision>(modal::make_error(error));
   nlohmann::json line;
   if (!decision.ok()) {
     // Nothing sensible to plan: every vehicle finishes, and the log says why.
     done_ = true;
-    line = {{"setup", 0}, {"finished", true}, {"error", decision.error().message}};
-    text_.push_back("layout: every vehicle finishes: " + decision.error().message);
+    line = {{"setup", 0}, {"finished", true}, {"error", decision.error()}};
+    text_.push_back("layout: every vehicle finishes: " + decision.error());
     for (const auto& [name, pad] : vehicle_pad) {
       mission::LayoutOrder o;
       o.action = mission::LayoutOrder::Action::kFinish;
-      o.reason = "layout station: " + decision.error().message;
+      o.reason = "layout station: " + decision.error();
       o.plan_json = line.dump();
       orders[name] = o;
     }
@@ -151,7 +150,7 @@ std::vector<std::string> LayoutStation::text() const {
   std::vector<std::string> out = text_;
   const modal::Result<modal::ModalAnalysis> a = survey_.analyse();
   if (!a.ok()) {
-    out.push_back("identification: " + a.error().message);
+    out.push_back("identification: " + a.error());
     return out;
   }
   for (const modal::ModeEstimate& m : a.value().modes) {
@@ -180,7 +179,7 @@ std::string LayoutStation::final_identification() const {
   j["registered_pos_m"] = survey_.registered_pos_m();
   const modal::Result<modal::ModalAnalysis> a = survey_.analyse();
   if (!a.ok()) {
-    j["error"] = a.error().message;
+    j["error"] = a.error();
     return j.dump();
   }
   nlohmann::json modes = nlohmann::json::array();

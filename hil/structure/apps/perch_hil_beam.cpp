@@ -195,12 +195,12 @@ int main(int argc, char** argv) {
   const ps::MissionPositions* mission_ptr = nullptr;
   if (!mission_path.empty()) {
     const auto log = perch::modal::load_mission_logs({mission_path});
-    if (!log.ok()) return fail(log.error().message);
+    if (!log.ok()) return fail(log.error());
     std::map<int, double> pads;  // location -> the pad's landing point (nominal)
     for (size_t i = 0; i < c.nominal_pos_m.size(); ++i)
       pads[static_cast<int>(i + 1)] = c.nominal_pos_m[i];
     const auto registered = perch::modal::registered_positions(log.value(), pads);
-    if (!registered.ok()) return fail(mission_path + ": " + registered.error().message);
+    if (!registered.ok()) return fail(mission_path + ": " + registered.error());
     mission.true_pos_m = log.value().landed;
     mission.registered_pos_m = registered.value();
     mission_ptr = &mission;

@@ -23,10 +23,10 @@ modal::Result<int> Survey::measure(const std::vector<int>& pads) {
   for (size_t j = 0; j < pads.size(); ++j) {
     const int pad = pads[j];
     if (pad < 1 || pad > n)
-      return modal::Error{"pad " + std::to_string(pad) + " is not a candidate"};
+      return modal::make_error("pad " + std::to_string(pad) + " is not a candidate");
     const auto it = true_pos_m_.find(pad);
     if (it == true_pos_m_.end())
-      return modal::Error{"pad " + std::to_string(pad) + ": no sensor position"};
+      return modal::make_error("pad " + std::to_string(pad) + ": no sensor position");
     SensorPlacement p;
     p.name = "s" + std::to_string(j + 1);
     p.location = pad;
@@ -42,14 +42,14 @@ modal::Result<int> Survey::measure(const std::vector<int>& pads) {
   write_record_csv(csv, rec);
   modal::Result<modal::Record> parsed =
       modal::parse_record(csv, "setup" + std::to_string(setup) + ".csv");
-  if (!parsed.ok()) return parsed.error();
+  if (!parsed.ok()) return parsed.error_detail();
   setups_.push_back(pads);
   records_.push_back(std::move(parsed).value());
   return setup;
 }
 
 modal::Result<modal::ModalAnalysis> Survey::analyse() const {
-  if (records_.empty()) return modal::Error{"no setup measured"};
+  if (records_.empty()) return modal::make_error("no setup measured");
   modal::AnalysisOptions o = config_.analysis;
   o.theory.length_m = config_.beam.length_m;
   o.positions_source = "registered";
@@ -77,7 +77,7 @@ modal::Result<modal::LayoutDecision> Survey::decide(
     if (a.ok()) {
       q.identified = modal::identified_modes(a.value(), config_.target_modes);
     } else {
-      note = "; identification failed (" + a.error().message + "): prior only";
+      note = "; identification failed (" + a.error() + "): prior only";
     }
   }
   modal::Result<modal::LayoutDecision> d = modal::decide_next_setup(q);

@@ -166,7 +166,7 @@ Score run_adaptive(const Structure& st, double record_s, std::uint64_t seed,
     const pm::Result<pm::LayoutDecision> d = survey.decide(at);
     if (!d.ok()) {
       std::fprintf(stderr, "seed %llu: %s\n", static_cast<unsigned long long>(seed),
-                   d.error().message.c_str());
+                   d.error().c_str());
       break;
     }
     if (std::getenv("PERCH_LAYOUT_VERBOSE") != nullptr)
@@ -209,7 +209,7 @@ std::vector<std::vector<int>> planned(const Structure& st, bool oracle) {
   const pm::Result<pm::LayoutPlan> p = pm::plan_layout(r);
   std::vector<std::vector<int>> out;
   if (!p.ok()) {
-    std::fprintf(stderr, "%s plan: %s\n", oracle ? "oracle" : "prior", p.error().message.c_str());
+    std::fprintf(stderr, "%s plan: %s\n", oracle ? "oracle" : "prior", p.error().c_str());
     return out;
   }
   for (const pm::PlannedSetup& s : p.value().setups)

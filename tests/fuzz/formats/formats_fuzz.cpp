@@ -67,7 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case 0: {
       const auto r = perch::modal::parse_record(in, "fuzz.csv");
       if (!r.ok()) {
-        check_error(r.error().message, "fuzz.csv");
+        check_error(r.error(), "fuzz.csv");
       } else if (!r.value().acc_mps2.allFinite() || !(r.value().sample_rate_hz > 0)) {
         fail("record not finite", r.value().source);
       }
@@ -76,7 +76,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case 1: {
       const auto r = perch::modal::parse_positions(in, "fuzz.json");
       if (!r.ok()) {
-        check_error(r.error().message, "fuzz.json");
+        check_error(r.error(), "fuzz.json");
       } else {
         for (const auto& [loc, pos] : r.value())
           if (!std::isfinite(pos)) fail("position not finite", std::to_string(loc));
@@ -85,13 +85,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     case 2: {
       const auto r = perch::modal::parse_mission_log(in, "fuzz.jsonl");
-      if (!r.ok()) check_error(r.error().message, "fuzz.jsonl");
+      if (!r.ok()) check_error(r.error(), "fuzz.jsonl");
       break;
     }
     default: {
       const auto r = perch::modal::parse_prior(in, "fuzz.csv");
       if (!r.ok()) {
-        check_error(r.error().message, "fuzz.csv");
+        check_error(r.error(), "fuzz.csv");
       } else if (!r.value().prior.allFinite()) {
         fail("prior not finite", "");
       }

@@ -52,7 +52,7 @@ TEST(Adaptive, FirstSetupFromThePriorSendsEveryVehicleOut) {
   pm::AdaptiveRequest q = paper_request();
   q.vehicle_pad = {{"uav1", 0}, {"uav2", 0}};
   const auto d = pm::decide_next_setup(q);
-  ASSERT_TRUE(d.ok()) << d.error().message;
+  ASSERT_TRUE(d.ok()) << d.error();
   EXPECT_EQ(d.value().setup, 1);
   EXPECT_EQ(d.value().pads, (std::vector<int>{1, 2}));
   EXPECT_EQ(d.value().rest, (std::vector<std::vector<int>>{{1, 3}}));
@@ -67,7 +67,7 @@ TEST(Adaptive, DataLikeThePriorKeepsTheStrongReference) {
   q.identified = identified({1, 2}, {0.707, 1.0}, {1.0, 0.004});
   q.vehicle_pad = {{"uav1", 1}, {"uav2", 2}};
   const auto d = pm::decide_next_setup(q);
-  ASSERT_TRUE(d.ok()) << d.error().message;
+  ASSERT_TRUE(d.ok()) << d.error();
   EXPECT_EQ(d.value().setup, 2);
   EXPECT_EQ(d.value().pads, (std::vector<int>{1, 3}));
   EXPECT_EQ(d.value().references, (std::vector<int>{1}));
@@ -88,7 +88,7 @@ TEST(Adaptive, AReferenceOnARealNodeIsReplacedByAMeasuredPad) {
   q.identified = identified({1, 2}, {0.8, 1.0}, {0.003, 1.0});
   q.vehicle_pad = {{"uav1", 1}, {"uav2", 2}};
   const auto d = pm::decide_next_setup(q);
-  ASSERT_TRUE(d.ok()) << d.error().message;
+  ASSERT_TRUE(d.ok()) << d.error();
   EXPECT_EQ(d.value().pads, (std::vector<int>{2, 3}));
   EXPECT_EQ(order_of(d.value(), "uav2").action, pm::VehicleOrder::Action::kStay);
   EXPECT_EQ(order_of(d.value(), "uav1").action, pm::VehicleOrder::Action::kMove);
@@ -112,7 +112,7 @@ TEST(Adaptive, APastSetupWhoseSignIsLostMakesTheSweepGoOnAndSaysSo) {
   q.identified = identified({1, 2, 3}, {0.6, 1.0, 1.0}, {0.0, 1.0, -1.0});
   q.vehicle_pad = {{"uav1", 1}, {"uav2", 3}};
   const auto d = pm::decide_next_setup(q);
-  ASSERT_TRUE(d.ok()) << d.error().message;
+  ASSERT_TRUE(d.ok()) << d.error();
   EXPECT_TRUE(d.value().fallback);
   ASSERT_EQ(d.value().pads.size(), 2u);
   EXPECT_EQ(d.value().pads[1], 4);
@@ -127,7 +127,7 @@ TEST(Adaptive, EveryPadMeasuredFinishesEveryVehicle) {
   q.identified = identified({1, 2, 3}, {0.707, 1.0, 0.707}, {1.0, 0.0, -1.0});
   q.vehicle_pad = {{"uav1", 1}, {"uav2", 3}};
   const auto d = pm::decide_next_setup(q);
-  ASSERT_TRUE(d.ok()) << d.error().message;
+  ASSERT_TRUE(d.ok()) << d.error();
   EXPECT_TRUE(d.value().finished);
   EXPECT_EQ(d.value().setup, 0);
   for (const auto& o : d.value().orders)
@@ -141,7 +141,7 @@ TEST(Adaptive, AVehicleWithoutAPadInTheNextSetupFinishes) {
   q.identified = identified({1, 2}, {0.707, 1.0}, {1.0, 0.0});
   q.vehicle_pad = {{"uav1", 1}, {"uav2", 2}, {"uav3", 0}};
   const auto d = pm::decide_next_setup(q);
-  ASSERT_TRUE(d.ok()) << d.error().message;
+  ASSERT_TRUE(d.ok()) << d.error();
   EXPECT_EQ(order_of(d.value(), "uav1").action, pm::VehicleOrder::Action::kStay);
   // Pad 3 is free: the nearest vehicle not in the setup takes it (uav2 from pad 2), and
   // uav3 at home has nothing left.
@@ -154,20 +154,20 @@ TEST(Adaptive, BadInputIsNamed) {
   q.vehicle_pad = {{"uav1", 7}, {"uav2", 1}};
   auto d = pm::decide_next_setup(q);
   ASSERT_FALSE(d.ok());
-  EXPECT_NE(d.error().message.find("uav1 stands on pad 7"), std::string::npos);
+  EXPECT_NE(d.error().find("uav1 stands on pad 7"), std::string::npos);
   q.vehicle_pad = {{"uav1", 1}, {"uav2", 1}};
   d = pm::decide_next_setup(q);
   ASSERT_FALSE(d.ok());
-  EXPECT_NE(d.error().message.find("two vehicles"), std::string::npos);
+  EXPECT_NE(d.error().find("two vehicles"), std::string::npos);
   q.vehicle_pad = {{"uav1", 1}};
   d = pm::decide_next_setup(q);
   ASSERT_FALSE(d.ok());
-  EXPECT_NE(d.error().message.find("1 vehicles for 2 sensors"), std::string::npos);
+  EXPECT_NE(d.error().find("1 vehicles for 2 sensors"), std::string::npos);
   q.vehicle_pad = {{"uav1", 1}, {"uav2", 2}};
   q.measured = {{1, 9}};
   d = pm::decide_next_setup(q);
   ASSERT_FALSE(d.ok());
-  EXPECT_NE(d.error().message.find("pad 9"), std::string::npos);
+  EXPECT_NE(d.error().find("pad 9"), std::string::npos);
 }
 
 TEST(Adaptive, TheDecisionIsOneLineOfJson) {

@@ -39,7 +39,7 @@ Outcome run(const ps::ExperimentConfig& c, bool use_true_positions) {
   const auto a =
       pm::analyse(records, use_true_positions ? positions_of(o.ex, false) : pm::PositionMap{},
                   pm::AnalysisOptions{});
-  EXPECT_TRUE(a.ok()) << (a.ok() ? "" : a.error().message);
+  EXPECT_TRUE(a.ok()) << (a.ok() ? "" : a.error());
   if (a.ok()) o.analysis = a.value();
   return o;
 }
@@ -170,7 +170,7 @@ TEST(BeamIdentification, HammerImpulseRecordGivesTheSameFrequencies) {
   o.welch.min_segments = 2;
   o.peaks.max_modes = 2;
   const auto a = pm::analyse(to_records(ex), {}, o);
-  ASSERT_TRUE(a.ok()) << a.error().message;
+  ASSERT_TRUE(a.ok()) << a.error();
   ASSERT_EQ(a.value().modes.size(), 2u);
   EXPECT_NEAR(a.value().modes[0].freq_hz / ex.truth[0].frequency_hz[0], 1.0, 0.01);
   EXPECT_NEAR(a.value().modes[1].freq_hz / ex.truth[0].frequency_hz[1], 1.0, 0.01);

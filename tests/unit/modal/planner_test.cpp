@@ -38,7 +38,7 @@ pm::PlanRequest paper_request() {
 
 TEST(Planner, PaperPadsKeepTheReferenceOffModeTwosNode) {
   const auto plan = pm::plan_layout(paper_request());
-  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  ASSERT_TRUE(plan.ok()) << plan.error();
   const pm::LayoutPlan& p = plan.value();
   ASSERT_EQ(p.references.size(), 1u);
   EXPECT_NE(p.references[0], 2) << "midspan is mode 2's node";
@@ -60,7 +60,7 @@ TEST(Planner, PaperPadsKeepTheReferenceOffModeTwosNode) {
 
 TEST(Planner, ForecastsThePapersOwnLayoutAsUndeterminedForModeTwo) {
   const auto f = pm::forecast_layout(paper_request(), {{1, 2}, {3, 2}});
-  ASSERT_TRUE(f.ok()) << f.error().message;
+  ASSERT_TRUE(f.ok()) << f.error();
   EXPECT_TRUE(f.value()[0].identifiable);
   EXPECT_FALSE(f.value()[1].identifiable);
   EXPECT_LT(f.value()[1].sign_margin, 1e-6);
@@ -73,7 +73,7 @@ TEST(Planner, SevenPadsThreeModesAvoidEveryNode) {
   for (int i = 1; i <= 7; ++i)
     pos.push_back(4.0 * i / 8.0);
   const auto plan = pm::plan_layout(beam_request(pos, {1, 2, 3}, 2, 4.0));
-  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  ASSERT_TRUE(plan.ok()) << plan.error();
   const pm::LayoutPlan& p = plan.value();
   ASSERT_EQ(p.references.size(), 1u);
   // The best single reference has the largest smallest |phi| over the three modes: L/4 or 3L/4
@@ -100,7 +100,7 @@ TEST(Planner, TakesTwoReferencesWhenNoSinglePadObservesEveryMode) {
       0.5, 0.5;
   r.z_min = 200.0;  // pad 5 alone (0.5, 0.5): margin 118, not enough; a pair: 235
   const auto plan = pm::plan_layout(r);
-  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  ASSERT_TRUE(plan.ok()) << plan.error();
   EXPECT_EQ(plan.value().references.size(), 2u);
   for (const auto& f : plan.value().modes)
     EXPECT_TRUE(f.identifiable);
@@ -108,8 +108,8 @@ TEST(Planner, TakesTwoReferencesWhenNoSinglePadObservesEveryMode) {
   r.sensors = 2;
   const auto none = pm::plan_layout(r);
   ASSERT_FALSE(none.ok());
-  EXPECT_NE(none.error().message.find("makes every target mode identifiable"), std::string::npos)
-      << none.error().message;
+  EXPECT_NE(none.error().find("makes every target mode identifiable"), std::string::npos)
+      << none.error();
 }
 
 TEST(Planner, ReplanningCountsMovingAReferenceAndUsesOnlyMeasuredPads) {
@@ -119,7 +119,7 @@ TEST(Planner, ReplanningCountsMovingAReferenceAndUsesOnlyMeasuredPads) {
   pm::PlanRequest r = beam_request(pos, {1, 2}, 2, 3.0);
   r.already = {{3, 4}};  // a first setup at midspan (mode 2's node) and beside it
   const auto plan = pm::plan_layout(r);
-  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  ASSERT_TRUE(plan.ok()) << plan.error();
   const pm::LayoutPlan& p = plan.value();
   ASSERT_EQ(p.references.size(), 1u);
   EXPECT_EQ(p.references[0], 4) << "the measured pad that observes both modes";
@@ -134,17 +134,16 @@ TEST(Planner, ReplanningCountsMovingAReferenceAndUsesOnlyMeasuredPads) {
 TEST(Planner, RefusesBadRequestsWithTheirReason) {
   pm::PlanRequest r = paper_request();
   r.sensors = 1;
-  EXPECT_EQ(pm::plan_layout(r).error().message, "sensors 1: at least 2");
+  EXPECT_EQ(pm::plan_layout(r).error(), "sensors 1: at least 2");
   r = paper_request();
   r.pos_m.pop_back();
-  EXPECT_EQ(pm::plan_layout(r).error().message, "pos_m has 2 entries for 3 pads");
+  EXPECT_EQ(pm::plan_layout(r).error(), "pos_m has 2 entries for 3 pads");
   r = paper_request();
   r.prior.col(1).setZero();
-  EXPECT_EQ(pm::plan_layout(r).error().message, "mode 2: prior is zero at every pad");
+  EXPECT_EQ(pm::plan_layout(r).error(), "mode 2: prior is zero at every pad");
   r = paper_request();
   r.already = {{1, 7}};
-  EXPECT_EQ(pm::plan_layout(r).error().message,
-            "already-measured setup 1: pad 7 is not a candidate");
+  EXPECT_EQ(pm::plan_layout(r).error(), "already-measured setup 1: pad 7 is not a candidate");
 }
 
 TEST(Planner, LoadsAPriorFileAndNamesTheBadLine) {
@@ -154,17 +153,17 @@ TEST(Planner, LoadsAPriorFileAndNamesTheBadLine) {
   std::ofstream(good) << "# perch-mode-prior v1\npad,pos_m,mode_1,mode_3\n1,0.5,0.38,0.92\n"
                          "2,1.0,0.71,0.71\n";
   const auto p = pm::load_prior(good.string());
-  ASSERT_TRUE(p.ok()) << p.error().message;
+  ASSERT_TRUE(p.ok()) << p.error();
   EXPECT_EQ(p.value().modes, (std::vector<int>{1, 3}));
   EXPECT_EQ(p.value().pads, (std::vector<int>{1, 2}));
   EXPECT_DOUBLE_EQ(p.value().prior(1, 1), 0.71);
   const fs::path bad = dir / "bad.csv";
   std::ofstream(bad) << "# perch-mode-prior v1\npad,pos_m,mode_1\n1,0.5,0.38\n2,x,0.71\n";
-  EXPECT_EQ(pm::load_prior(bad.string()).error().message,
+  EXPECT_EQ(pm::load_prior(bad.string()).error(),
             bad.string() + ":4: column 2: \"x\" is not a finite number");
   const fs::path nomagic = dir / "nomagic.csv";
   std::ofstream(nomagic) << "pad,pos_m,mode_1\n";
-  EXPECT_EQ(pm::load_prior(nomagic.string()).error().message,
+  EXPECT_EQ(pm::load_prior(nomagic.string()).error(),
             nomagic.string() + ":1: not a perch-mode-prior v1 file (first line)");
   fs::remove_all(dir);
 }

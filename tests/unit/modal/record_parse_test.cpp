@@ -26,14 +26,14 @@ const char* kHeader =
 std::string error_of(const std::string& text) {
   std::stringstream in(text);
   const pm::Result<pm::Record> r = pm::parse_record(in, "rec.csv");
-  return r.ok() ? std::string("accepted") : r.error().message;
+  return r.ok() ? std::string("accepted") : r.error();
 }
 }  // namespace
 
 TEST(RecordParse, AcceptsAWellFormedRecord) {
   std::stringstream in(std::string(kHeader) + "0.00,1,2\n0.01,3,4\n0.02,5,6\n");
   const pm::Result<pm::Record> r = pm::parse_record(in, "rec.csv");
-  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r.value().setup, 2);
   EXPECT_DOUBLE_EQ(r.value().sample_rate_hz, 100.0);
   ASSERT_EQ(r.value().sensors.size(), 2u);
@@ -88,13 +88,12 @@ TEST(RecordParse, TooShortForTheResolutionNamesFileAndLastLine) {
     text += std::to_string(i * 0.01) + "," + std::to_string(i % 7) + ",1\n";
   std::stringstream in(text);
   pm::Result<pm::Record> r = pm::parse_record(in, "rec.csv");
-  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_TRUE(r.ok()) << r.error();
   pm::AnalysisOptions o;  // 2048-sample segments, at least 4 of them
   const auto a = pm::analyse({r.value()}, {}, o);
   ASSERT_FALSE(a.ok());
-  EXPECT_EQ(
-      a.error().message.rfind("rec.csv:3006: record too short for the requested resolution", 0), 0u)
-      << a.error().message;
+  EXPECT_EQ(a.error().rfind("rec.csv:3006: record too short for the requested resolution", 0), 0u)
+      << a.error();
 }
 
 TEST(PositionsParse, ErrorsNameTheEntryAndKey) {
@@ -107,7 +106,7 @@ TEST(PositionsParse, ErrorsNameTheEntryAndKey) {
       R"({"format": "perch-positions v1", "positions": [{"location": 2, "pos_along_beam_m": "x"}]})");
   const auto q = pm::parse_positions(bad, "reg.json");
   ASSERT_FALSE(q.ok());
-  EXPECT_EQ(q.error().message, "reg.json: positions[0]: key \"pos_along_beam_m\" must be a number");
+  EXPECT_EQ(q.error(), "reg.json: positions[0]: key \"pos_along_beam_m\" must be a number");
 }
 
 // Every input file has a size cap, checked before reading (a sparse file of
@@ -118,13 +117,11 @@ TEST(InputFiles, LargerThanTheirCapAreRefusedBeforeReading) {
   std::ofstream(big.string()) << "# perch-beam-record v1\n";
   std::filesystem::resize_file(big, (std::uintmax_t{1} << 30) + 1);
   const std::string name = big.string();
-  EXPECT_EQ(pm::load_record(name).error().message,
+  EXPECT_EQ(pm::load_record(name).error(),
             name + ": 1073741825 bytes, more than the 1024 MiB such a file may have");
-  EXPECT_NE(pm::load_positions(name).error().message.find("more than the 256 MiB"),
-            std::string::npos);
-  EXPECT_NE(pm::load_prior(name).error().message.find("more than the 256 MiB"), std::string::npos);
-  EXPECT_NE(pm::load_mission_logs({name}).error().message.find("more than the 256 MiB"),
-            std::string::npos);
+  EXPECT_NE(pm::load_positions(name).error().find("more than the 256 MiB"), std::string::npos);
+  EXPECT_NE(pm::load_prior(name).error().find("more than the 256 MiB"), std::string::npos);
+  EXPECT_NE(pm::load_mission_logs({name}).error().find("more than the 256 MiB"), std::string::npos);
   std::filesystem::remove(big);
-  EXPECT_EQ(pm::load_record(name).error().message, name + ": cannot open");
+  EXPECT_EQ(pm::load_record(name).error(), name + ": cannot open");
 }

@@ -27,7 +27,7 @@ TEST(Stitch, RecoversAGlobalShapeFromScaledFlippedSetups) {
   const pm::SetupShape s1 = shape(1, {1, 2}, {0.35, 0.5});
   const pm::SetupShape s2 = shape(2, {3, 2}, {-1.75, -2.5});
   const auto st = pm::stitch({s1, s2});
-  ASSERT_TRUE(st.ok()) << st.error().message;
+  ASSERT_TRUE(st.ok()) << st.error();
   ASSERT_EQ(st.value().locations, (std::vector<int>{1, 2, 3}));
   EXPECT_NEAR(st.value().shape(0), 0.7, 1e-12);
   EXPECT_NEAR(st.value().shape(1), 1.0, 1e-12);
@@ -40,7 +40,7 @@ TEST(Stitch, ChainsThroughSeveralSetupsInAnyOrder) {
   const pm::SetupShape c = shape(3, {3, 4}, {6.0, 8.0});  // needs b first
   const pm::SetupShape b = shape(2, {2, 3}, {-4.0, -6.0});
   const auto st = pm::stitch({a, c, b});
-  ASSERT_TRUE(st.ok()) << st.error().message;
+  ASSERT_TRUE(st.ok()) << st.error();
   // Global: [1, 2, 3, 4] / 4.
   for (int i = 0; i < 4; ++i)
     EXPECT_NEAR(st.value().shape(i), (i + 1) / 4.0, 1e-12);
@@ -60,7 +60,7 @@ TEST(Stitch, RefusesDisjointSetups) {
   const pm::SetupShape s2 = shape(2, {3, 4}, {1.0, 0.5});
   const auto st = pm::stitch({s1, s2});
   ASSERT_FALSE(st.ok());
-  EXPECT_EQ(st.error().message, "setup 2 shares no location with the other setups");
+  EXPECT_EQ(st.error(), "setup 2 shares no location with the other setups");
 }
 
 TEST(Stitch, WeakReferenceFallsBackToModalPowerWithoutItsStandardError) {

@@ -67,7 +67,7 @@ TEST(WelchSdof, FirstSingularValueMatchesClosedFormPsd) {
   pm::WelchOptions o;
   o.segment_length = 1024;
   const auto csd = pm::welch_csd(d.samples, d.fs_hz, o);
-  ASSERT_TRUE(csd.ok()) << csd.error().message;
+  ASSERT_TRUE(csd.ok()) << csd.error();
   const pm::SingularSpectrum ss = pm::decompose(csd.value());
   // 1-Hz band averages of s1 / (1.25 G_x) over 3..25 Hz (aliasing of the displacement is
   // below 1 % there). Each band averages ~10 lines x ~116 segments: a few % scatter.
@@ -141,5 +141,5 @@ TEST(WelchSdof, RefusesTooShortARecord) {
   o.segment_length = 2048;
   const auto csd = pm::welch_csd(x, 100.0, o);
   ASSERT_FALSE(csd.ok());
-  EXPECT_NE(csd.error().message.find("too short"), std::string::npos);
+  EXPECT_NE(csd.error().find("too short"), std::string::npos);
 }
