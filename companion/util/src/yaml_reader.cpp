@@ -230,7 +230,12 @@ void YamlReader::check_keys(const YAML::Node& map, const std::string& path,
                             const std::vector<std::string>& allowed) {
   if (!map.IsMap()) return;
   for (const auto& kv : map) {
-    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    // A flow list or map used as a key is not a name anyone meant.
+    if (!kv.first.IsScalar()) {
+      error(kv.first, path, "a key must be a plain name");
+      continue;
+    }
+    const std::string k = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
     const std::string near = closest_key(k, allowed);
     error(kv.first, join(path, k.c_str()),

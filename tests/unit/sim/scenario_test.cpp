@@ -51,6 +51,26 @@ TEST(Scenario, KeysThatAreNotPlainNamesAreErrors) {
       << e;
 }
 
+// The rules of the one YAML reader (companion/util): a key twice in one
+// mapping is refused (yaml-cpp kept the first silently), a typo gets the
+// known key it is close to, and a key with no value leaves the default.
+TEST(Scenario, TheOneYamlReadersRules) {
+  const ScenarioLoad twice =
+      load_scenario_string("vehicle: x8\nwind: {mean_mps: 1}\nwind: {mean_mps: 9}\n", "d.yaml");
+  EXPECT_FALSE(twice.ok());
+  EXPECT_NE(all_errors(twice).find("d.yaml:3: wind: duplicate key"), std::string::npos)
+      << all_errors(twice);
+  const ScenarioLoad typo = load_scenario_string("vehicle: x8\nwind:\n  mean_mpz: 3\n", "t.yaml");
+  EXPECT_NE(
+      all_errors(typo).find("t.yaml:3: wind.mean_mpz: unknown key (did you mean 'mean_mps'?)"),
+      std::string::npos)
+      << all_errors(typo);
+  const ScenarioLoad empty =
+      load_scenario_string("vehicle: x8\nwind:\ncamera:\n  rate_hz:\n", "e.yaml");
+  ASSERT_TRUE(empty.ok()) << all_errors(empty);
+  EXPECT_DOUBLE_EQ(empty.scenario->camera.rate_hz, 30.0);
+}
+
 // A scenario file larger than the YAML cap is refused before it is read.
 TEST(Scenario, AFileLargerThanTheCapIsRefused) {
   const std::filesystem::path big =
@@ -154,7 +174,7 @@ TEST(Scenario, MissingVehicleSyntaxErrorsAndMissingFile) {
       std::string::npos);
   const std::string syntax = all_errors(load_scenario_string("vehicle: x8\nwind: [1,\n", "b.yaml"));
   EXPECT_NE(syntax.find("b.yaml:"), std::string::npos);
-  EXPECT_NE(syntax.find("YAML syntax"), std::string::npos) << syntax;
+  EXPECT_NE(syntax.find("not valid YAML"), std::string::npos) << syntax;
   EXPECT_NE(all_errors(load_scenario_file("/nonexistent/x.yaml")).find("cannot open"),
             std::string::npos);
   const std::string below =
