@@ -28,7 +28,10 @@ Scenario scenario(const std::string& extra) {
       "start: {pos_ned_m: [0.0, 0.3, -2.0]}\n" +
           extra,
       "rendered_faults_test");
-  EXPECT_TRUE(l.ok()) << (l.errors.empty() ? "" : l.errors.front().to_string());
+  if (!l.ok()) {
+    ADD_FAILURE() << (l.errors.empty() ? "" : l.errors.front().to_string());
+    return Scenario{};
+  }
   EXPECT_TRUE(check_scenario_params(*l.scenario).empty());
   return *l.scenario;
 }
@@ -158,7 +161,9 @@ namespace {
 // tracking, the search budget's tile cycle, the blur re-fit cadence all
 // included): two runs agree to the bit; another seed does not.
 TEST(RenderedLockstep, SameSeedSameRunToTheBit) {
-  const Scenario s = scenario("start: {pos_ned_m: [0.0, 0.3, -1.5]}\n");
+  // From the common start at 2 m: a second start: key (1.5 m) was here,
+  // which yaml-cpp dropped silently and the YAML reader now refuses.
+  const Scenario s = scenario("");
   const RunResult a = run_landing(s, 0, rendered());
   const RunResult b = run_landing(s, 0, rendered());
   ASSERT_TRUE(a.landed);
