@@ -233,154 +233,55 @@ std::optional<Eigen::Vector2d> Renderer::project(const Eigen::Isometry3d& world_
   return camera_.project_unchecked(pc);
 }
 
-cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from_camera,
-                         const std::optional<CameraMotion>& motion, const Imaging& imaging,
-                         uint64_t noise_seed) const {
-  const Eigen::Isometry3d camera_from_world = world_from_camera.inverse();
-  const int s = options_.supersample;
-
-  Surface ground;
-  Eigen::Isometry3d world_from_ground = Eigen::Isometry3d::Identity();
-  world_from_ground.translation().z() = scene.ground.ground_z_m;
-  set_plane(ground, camera_from_world * world_from_ground);
-
-  // Pads and lone tags become boards with tag textures.
-  std::vector<Surface> boards;
-  auto add_board = [&](const companion::PadLayout& pad, const Eigen::Isometry3d& world_from_pad,
-                       double margin_m) {
-    Surface b;
-    set_plane(b, camera_from_world * world_from_pad);
-    double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
-    for (const auto& tag : pad.tags) {
-      const cv::Mat bitmap = cached_bitmap(pad.family.name, tag.id);
-      if (bitmap.empty()) continue;  // validated pads only carry valid ids
-      TagTexture tt;
-      tt.cx = static_cast<float>(tag.centre_pad_m.x());
-      tt.cy = static_cast<float>(tag.centre_pad_m.y());
-      tt.cos_yaw = static_cast<float>(std::cos(tag.yaw_rad));
-      tt.sin_yaw = static_cast<float>(std::sin(tag.yaw_rad));
-      const double module = tag.side_m / pad.family.width_at_border;
-      tt.total = pad.family.total_width;
-      tt.half_outer = static_cast<float>(module * tt.total / 2.0);
-      tt.inv_module = static_cast<float>(1.0 / module);
-      tt.fine_depth = static_cast<float>(calib_.fx_px * module / 2.0);
-      tt.bitmap = bitmap;
-      double tx0 = 1e9, tx1 = -1e9, ty0 = 1e9, ty1 = -1e9;
-      for (const auto& c : companion::tag_corners_pad_m(tag, pad.outer_side_m(tag))) {
-        tx0 = std::min(tx0, c.x());
-        tx1 = std::max(tx1, c.x());
-        ty0 = std::min(ty0, c.y());
-        ty1 = std::max(ty1, c.y());
-      }
-      // A hair wider than the square: the precise test is the module grid's.
-      const double pad_m = 1e-3 * module;
-      tt.x0 = static_cast<float>(tx0 - pad_m);
-      tt.x1 = static_cast<float>(tx1 + pad_m);
-      tt.y0 = static_cast<float>(ty0 - pad_m);
-      tt.y1 = static_cast<float>(ty1 + pad_m);
-      b.tags.push_back(tt);
-      xmin = std::min(xmin, tx0);
-      xmax = std::max(xmax, tx1);
-      ymin = std::min(ymin, ty0);
-      ymax = std::max(ymax, ty1);
-    }
-    xmin -= margin_m;
-    xmax += margin_m;
-    ymin -= margin_m;
-    ymax += margin_m;
-    b.xmin = static_cast<float>(xmin);
-    b.xmax = static_cast<float>(xmax);
-    b.ymin = static_cast<float>(ymin);
-    b.ymax = static_cast<float>(ymax);
-    // Bounding box in sample space from points along the board's outline;
-    // the whole image when any of them is behind the camera.
-    b.sx0 = sample_w_;
-    b.sy0 = sample_h_;
-    b.sx1 = -1;
-    b.sy1 = -1;
-    bool all_in_front = true;
-    constexpr int kSteps = 12;
-    for (int i = 0; i <= kSteps && all_in_front; ++i) {
-      const double a = static_cast<double>(i) / kSteps;
-      for (const auto& p : {Eigen::Vector2d(xmin + a * (xmax - xmin), ymin),
-                            Eigen::Vector2d(xmin + a * (xmax - xmin), ymax),
-                            Eigen::Vector2d(xmin, ymin + a * (ymax - ymin)),
-                            Eigen::Vector2d(xmax, ymin + a * (ymax - ymin))}) {
-        auto px = project(world_from_camera, world_from_pad * Eigen::Vector3d(p.x(), p.y(), 0));
-        if (!px) {
-          all_in_front = false;
-          break;
-        }
-        b.sx0 = std::min(b.sx0, static_cast<int>(std::floor((px->x() - 2) * s)));
-        b.sy0 = std::min(b.sy0, static_cast<int>(std::floor((px->y() - 2) * s)));
-        b.sx1 = std::max(b.sx1, static_cast<int>(std::ceil((px->x() + 2) * s)));
-        b.sy1 = std::max(b.sy1, static_cast<int>(std::ceil((px->y() + 2) * s)));
-      }
-    }
-    if (!all_in_front) {
-      b.sx0 = 0;
-      b.sy0 = 0;
-      b.sx1 = sample_w_ - 1;
-      b.sy1 = sample_h_ - 1;
-    }
-    b.sx0 = std::max(b.sx0, 0);
-    b.sy0 = std::max(b.sy0, 0);
-    b.sx1 = std::min(b.sx1, sample_w_ - 1);
-    b.sy1 = std::min(b.sy1, sample_h_ - 1);
-    if (b.sx0 <= b.sx1 && b.sy0 <= b.sy1) boards.push_back(std::move(b));
-  };
-  for (const auto& p : scene.pads)
-    add_board(p.pad, p.world_from_pad, p.margin_m);
-  for (const auto& t : scene.tags) {
-    companion::PadLayout one;
-    one.family = companion::tag_family_info(t.family);
-    if (one.family.name.empty()) continue;
-    companion::PadTag tag;
-    tag.id = t.id;
-    tag.side_m = t.side_m;
-    one.tags.push_back(tag);
-    add_board(one, t.world_from_tag, 0.0);
+// One frame's scene as the camera sees it, built by the geometry pass and
+// read by the shading passes: the ground plane and the boards (pads and
+// lone tags, with their boxes in sample space) in the camera frame, the
+// ground's texture, the shadows and light, and the exposure.
+struct Renderer::Frame {
+  Frame(const Scene& scene, const Imaging& imaging, int w, int h)
+      : noise(scene.ground.seed),
+        coarse(static_cast<float>(1.0 / scene.ground.coarse_cell_m)),
+        fine(static_cast<float>(1.0 / scene.ground.fine_cell_m)),
+        g_mean(static_cast<float>(scene.ground.albedo_mean)),
+        g_contrast(static_cast<float>(scene.ground.albedo_contrast)),
+        has_shadow(scene.shadow.has_value()) {
+    const Shadow shadow = scene.shadow.value_or(Shadow{});
+    sh_cx = static_cast<float>(shadow.centre_ned_m.x());
+    sh_cy = static_cast<float>(shadow.centre_ned_m.y());
+    sh_r = static_cast<float>(shadow.radius_m);
+    sh_soft = static_cast<float>(std::max(shadow.softness_m, 1e-4));
+    sh_f = static_cast<float>(shadow.factor);
+    const Lighting& lit = scene.lighting;
+    has_gradient = lit.gradient_per_m != 0.0;
+    has_edge = lit.shadow_edge.has_value();
+    gr_k = static_cast<float>(lit.gradient_per_m);
+    gr_dx = static_cast<float>(std::cos(lit.direction_rad));
+    gr_dy = static_cast<float>(std::sin(lit.direction_rad));
+    gr_ox = static_cast<float>(lit.origin_ned_m.x());
+    gr_oy = static_cast<float>(lit.origin_ned_m.y());
+    const ShadowEdge edge = lit.shadow_edge.value_or(ShadowEdge{});
+    ed_nx = static_cast<float>(std::cos(edge.normal_rad));
+    ed_ny = static_cast<float>(std::sin(edge.normal_rad));
+    ed_px = static_cast<float>(edge.point_ned_m.x());
+    ed_py = static_cast<float>(edge.point_ned_m.y());
+    ed_soft = static_cast<float>(std::max(edge.softness_m, 1e-4));
+    ed_f = static_cast<float>(edge.factor);
+    // Exposure and vignetting, 1 - k r^2 with r = 1 at the image corners.
+    gain = static_cast<float>(imaging.exposure * 255.0);
+    k_vig = static_cast<float>(imaging.vignetting);
+    half_w = 0.5f * static_cast<float>(w);
+    half_h = 0.5f * static_cast<float>(h);
+    inv_r2 = 1.0f / (half_w * half_w + half_h * half_h);
   }
 
-  const ValueNoise noise(scene.ground.seed);
-  const float coarse = static_cast<float>(1.0 / scene.ground.coarse_cell_m);
-  const float fine = static_cast<float>(1.0 / scene.ground.fine_cell_m);
-  const float g_mean = static_cast<float>(scene.ground.albedo_mean);
-  const float g_contrast = static_cast<float>(scene.ground.albedo_contrast);
-  const bool has_shadow = scene.shadow.has_value();
-  const Shadow shadow = scene.shadow.value_or(Shadow{});
-  const float sh_cx = static_cast<float>(shadow.centre_ned_m.x());
-  const float sh_cy = static_cast<float>(shadow.centre_ned_m.y());
-  const float sh_r = static_cast<float>(shadow.radius_m);
-  const float sh_soft = static_cast<float>(std::max(shadow.softness_m, 1e-4));
-  const float sh_f = static_cast<float>(shadow.factor);
-
-  const int w = calib_.width_px;
-  const int h = calib_.height_px;
-  cv::Mat radiance(h, w, CV_32FC1);
-  // The ground's texture where the ray r crosses its plane at (gx, gy).
-  auto ground_albedo = [&](float gx, float gy) {
+  // The ground's texture where a ray crosses its plane at (gx, gy).
+  float ground_albedo(float gx, float gy) const {
     return g_mean + g_contrast * (1.2f * (noise.at(gx * coarse, gy * coarse) - 0.5f) +
                                   0.8f * (noise.at(gx * fine + 97.0f, gy * fine) - 0.5f));
-  };
-  // The shadow disc, applied to whatever is seen where the ray crosses the
-  // ground plane.
-  const Lighting& lit = scene.lighting;
-  const bool has_gradient = lit.gradient_per_m != 0.0;
-  const bool has_edge = lit.shadow_edge.has_value();
-  const float gr_k = static_cast<float>(lit.gradient_per_m);
-  const float gr_dx = static_cast<float>(std::cos(lit.direction_rad));
-  const float gr_dy = static_cast<float>(std::sin(lit.direction_rad));
-  const float gr_ox = static_cast<float>(lit.origin_ned_m.x());
-  const float gr_oy = static_cast<float>(lit.origin_ned_m.y());
-  const ShadowEdge edge = lit.shadow_edge.value_or(ShadowEdge{});
-  const float ed_nx = static_cast<float>(std::cos(edge.normal_rad));
-  const float ed_ny = static_cast<float>(std::sin(edge.normal_rad));
-  const float ed_px = static_cast<float>(edge.point_ned_m.x());
-  const float ed_py = static_cast<float>(edge.point_ned_m.y());
-  const float ed_soft = static_cast<float>(std::max(edge.softness_m, 1e-4));
-  const float ed_f = static_cast<float>(edge.factor);
-  auto shadow_factor = [&](float gx, float gy) {
+  }
+  // The shadow disc, the shadow edge and the light gradient, applied to
+  // whatever is seen where the ray crosses the ground plane.
+  float shadow_factor(float gx, float gy) const {
     float f = 1.0f;
     if (has_shadow) {
       const float dx = gx - sh_cx, dy = gy - sh_cy;
@@ -396,11 +297,11 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     if (has_gradient)
       f *= std::max(0.0f, 1.0f + gr_k * ((gx - gr_ox) * gr_dx + (gy - gr_oy) * gr_dy));
     return f;
-  };
+  }
   // The nearest board nearer than best_t along r, if any: its albedo and
   // class. (sx, sy) is the ray's sample position, for the boards' boxes.
-  auto board_hit = [&](const Eigen::Vector3f& r, int sx, int sy, float best_t, float& albedo,
-                       uint8_t& cls) {
+  bool board_hit(const Eigen::Vector3f& r, int sx, int sy, float best_t, float& albedo,
+                 uint8_t& cls) const {
     bool found = false;
     for (const Surface& b : boards) {
       if (sx < b.sx0 || sx > b.sx1 || sy < b.sy0 || sy > b.sy1) continue;
@@ -412,9 +313,9 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
       found = true;
     }
     return found;
-  };
+  }
   // Radiance along one ray and the class of what it hits.
-  auto shade = [&](float rx, float ry, int sx, int sy, uint8_t& cls) {
+  float shade(float rx, float ry, int sx, int sy, uint8_t& cls) const {
     const Eigen::Vector3f r(rx, ry, 1.0f);
     float albedo = 0.0f;  // nothing hit: sky, black
     cls = kSky;
@@ -428,23 +329,177 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     }
     board_hit(r, sx, sy, best_t, albedo, cls);
     return on_ground ? albedo * shadow_factor(gx, gy) : albedo;
-  };
-
-  // Exposure and vignetting, 1 - k r^2 with r = 1 at the image corners.
-  const float gain = static_cast<float>(imaging.exposure * 255.0);
-  const float k_vig = static_cast<float>(imaging.vignetting);
-  const float half_w = 0.5f * static_cast<float>(w);
-  const float half_h = 0.5f * static_cast<float>(h);
-  const float inv_r2 = 1.0f / (half_w * half_w + half_h * half_h);
-  auto light = [&](int x, float dy2) {
+  }
+  // Exposure and vignetting of pixel column x on a row dy from the centre.
+  float light(int x, float dy2) const {
     const float dx = static_cast<float>(x) + 0.5f - half_w;
     return gain * (1.0f - k_vig * (dx * dx + dy2) * inv_r2);
-  };
+  }
 
-  // Pass 1: one sample per pixel centre, and its class. The ground (value
-  // noise of cells >= 4 cm, a soft shadow) is smooth at pixel scale: it is
-  // shaded on every other pixel centre (ground_rays_) and interpolated
-  // bilinearly; boards are hit exactly at every centre inside their boxes.
+  Surface ground;
+  std::vector<Surface> boards;
+  int bx0 = 0, by0 = 0, bx1 = -1, by1 = -1;  // union of the boards' boxes, px
+
+  ValueNoise noise;
+  float coarse, fine, g_mean, g_contrast;
+  bool has_shadow;
+  float sh_cx = 0, sh_cy = 0, sh_r = 0, sh_soft = 0, sh_f = 0;
+  bool has_gradient = false, has_edge = false;
+  float gr_k = 0, gr_dx = 0, gr_dy = 0, gr_ox = 0, gr_oy = 0;
+  float ed_nx = 0, ed_ny = 0, ed_px = 0, ed_py = 0, ed_soft = 0, ed_f = 0;
+  float gain = 0, k_vig = 0, half_w = 0, half_h = 0, inv_r2 = 0;
+};
+
+cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from_camera,
+                         const std::optional<CameraMotion>& motion, const Imaging& imaging,
+                         uint64_t noise_seed) const {
+  const Frame frame = frame_geometry(scene, world_from_camera, imaging);
+  cv::Mat radiance(calib_.height_px, calib_.width_px, CV_32FC1);
+  cv::Mat classes(calib_.height_px, calib_.width_px, CV_8UC1);
+  shade_centres(frame, radiance, classes);
+  if (options_.supersample > 1 && !frame.boards.empty())
+    supersample_edges(frame, classes, radiance);
+  return develop(radiance, scene, world_from_camera, motion, imaging, noise_seed);
+}
+
+// Geometry and visibility: the ground plane and every board in the camera
+// frame, each board with its box in sample space (where it can be seen).
+Renderer::Frame Renderer::frame_geometry(const Scene& scene,
+                                         const Eigen::Isometry3d& world_from_camera,
+                                         const Imaging& imaging) const {
+  Frame frame(scene, imaging, calib_.width_px, calib_.height_px);
+  const Eigen::Isometry3d camera_from_world = world_from_camera.inverse();
+  Eigen::Isometry3d world_from_ground = Eigen::Isometry3d::Identity();
+  world_from_ground.translation().z() = scene.ground.ground_z_m;
+  set_plane(frame.ground, camera_from_world * world_from_ground);
+  // Pads and lone tags become boards with tag textures.
+  for (const auto& p : scene.pads)
+    add_board(frame, p.pad, world_from_camera, camera_from_world, p.world_from_pad, p.margin_m);
+  for (const auto& t : scene.tags) {
+    companion::PadLayout one;
+    one.family = companion::tag_family_info(t.family);
+    if (one.family.name.empty()) continue;
+    companion::PadTag tag;
+    tag.id = t.id;
+    tag.side_m = t.side_m;
+    one.tags.push_back(tag);
+    add_board(frame, one, world_from_camera, camera_from_world, t.world_from_tag, 0.0);
+  }
+  const int s = options_.supersample;
+  frame.bx0 = calib_.width_px;
+  frame.by0 = calib_.height_px;
+  for (const Surface& b : frame.boards) {
+    frame.bx0 = std::min(frame.bx0, b.sx0 / s);
+    frame.by0 = std::min(frame.by0, b.sy0 / s);
+    frame.bx1 = std::max(frame.bx1, b.sx1 / s);
+    frame.by1 = std::max(frame.by1, b.sy1 / s);
+  }
+  return frame;
+}
+
+// One pad as a board: its tags' textures, its extent with the margin, and
+// its box in sample space from points along its outline (the whole image
+// when any of them is behind the camera); none when the box is empty.
+void Renderer::add_board(Frame& frame, const companion::PadLayout& pad,
+                         const Eigen::Isometry3d& world_from_camera,
+                         const Eigen::Isometry3d& camera_from_world,
+                         const Eigen::Isometry3d& world_from_pad, double margin_m) const {
+  const int s = options_.supersample;
+  std::vector<Surface>& boards = frame.boards;
+  Surface b;
+  set_plane(b, camera_from_world * world_from_pad);
+  double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
+  for (const auto& tag : pad.tags) {
+    const cv::Mat bitmap = cached_bitmap(pad.family.name, tag.id);
+    if (bitmap.empty()) continue;  // validated pads only carry valid ids
+    TagTexture tt;
+    tt.cx = static_cast<float>(tag.centre_pad_m.x());
+    tt.cy = static_cast<float>(tag.centre_pad_m.y());
+    tt.cos_yaw = static_cast<float>(std::cos(tag.yaw_rad));
+    tt.sin_yaw = static_cast<float>(std::sin(tag.yaw_rad));
+    const double module = tag.side_m / pad.family.width_at_border;
+    tt.total = pad.family.total_width;
+    tt.half_outer = static_cast<float>(module * tt.total / 2.0);
+    tt.inv_module = static_cast<float>(1.0 / module);
+    tt.fine_depth = static_cast<float>(calib_.fx_px * module / 2.0);
+    tt.bitmap = bitmap;
+    double tx0 = 1e9, tx1 = -1e9, ty0 = 1e9, ty1 = -1e9;
+    for (const auto& c : companion::tag_corners_pad_m(tag, pad.outer_side_m(tag))) {
+      tx0 = std::min(tx0, c.x());
+      tx1 = std::max(tx1, c.x());
+      ty0 = std::min(ty0, c.y());
+      ty1 = std::max(ty1, c.y());
+    }
+    // A hair wider than the square: the precise test is the module grid's.
+    const double pad_m = 1e-3 * module;
+    tt.x0 = static_cast<float>(tx0 - pad_m);
+    tt.x1 = static_cast<float>(tx1 + pad_m);
+    tt.y0 = static_cast<float>(ty0 - pad_m);
+    tt.y1 = static_cast<float>(ty1 + pad_m);
+    b.tags.push_back(tt);
+    xmin = std::min(xmin, tx0);
+    xmax = std::max(xmax, tx1);
+    ymin = std::min(ymin, ty0);
+    ymax = std::max(ymax, ty1);
+  }
+  xmin -= margin_m;
+  xmax += margin_m;
+  ymin -= margin_m;
+  ymax += margin_m;
+  b.xmin = static_cast<float>(xmin);
+  b.xmax = static_cast<float>(xmax);
+  b.ymin = static_cast<float>(ymin);
+  b.ymax = static_cast<float>(ymax);
+  // Bounding box in sample space from points along the board's outline;
+  // the whole image when any of them is behind the camera.
+  b.sx0 = sample_w_;
+  b.sy0 = sample_h_;
+  b.sx1 = -1;
+  b.sy1 = -1;
+  bool all_in_front = true;
+  constexpr int kSteps = 12;
+  for (int i = 0; i <= kSteps && all_in_front; ++i) {
+    const double a = static_cast<double>(i) / kSteps;
+    for (const auto& p : {Eigen::Vector2d(xmin + a * (xmax - xmin), ymin),
+                          Eigen::Vector2d(xmin + a * (xmax - xmin), ymax),
+                          Eigen::Vector2d(xmin, ymin + a * (ymax - ymin)),
+                          Eigen::Vector2d(xmax, ymin + a * (ymax - ymin))}) {
+      auto px = project(world_from_camera, world_from_pad * Eigen::Vector3d(p.x(), p.y(), 0));
+      if (!px) {
+        all_in_front = false;
+        break;
+      }
+      b.sx0 = std::min(b.sx0, static_cast<int>(std::floor((px->x() - 2) * s)));
+      b.sy0 = std::min(b.sy0, static_cast<int>(std::floor((px->y() - 2) * s)));
+      b.sx1 = std::max(b.sx1, static_cast<int>(std::ceil((px->x() + 2) * s)));
+      b.sy1 = std::max(b.sy1, static_cast<int>(std::ceil((px->y() + 2) * s)));
+    }
+  }
+  if (!all_in_front) {
+    b.sx0 = 0;
+    b.sy0 = 0;
+    b.sx1 = sample_w_ - 1;
+    b.sy1 = sample_h_ - 1;
+  }
+  b.sx0 = std::max(b.sx0, 0);
+  b.sy0 = std::max(b.sy0, 0);
+  b.sx1 = std::min(b.sx1, sample_w_ - 1);
+  b.sy1 = std::min(b.sy1, sample_h_ - 1);
+  if (b.sx0 <= b.sx1 && b.sy0 <= b.sy1) boards.push_back(std::move(b));
+}
+
+// Pass 1: one sample per pixel centre, and its class. The ground (value
+// noise of cells >= 4 cm, a soft shadow) is smooth at pixel scale: it is
+// shaded on every other pixel centre (ground_rays_) and interpolated
+// bilinearly; boards are hit exactly at every centre inside their boxes.
+void Renderer::shade_centres(const Frame& frame, cv::Mat& radiance, cv::Mat& classes) const {
+  const int s = options_.supersample;
+  const int w = calib_.width_px;
+  const int h = calib_.height_px;
+  const Surface& ground = frame.ground;
+  const std::vector<Surface>& boards = frame.boards;
+  const int bx0 = frame.bx0, by0 = frame.by0, bx1 = frame.bx1, by1 = frame.by1;
+  const float half_h = frame.half_h;
   const int gw = w / 2 + 1;
   const int gh = h / 2 + 1;
   cv::Mat ground_nodes(gh, gw, CV_32FC1);  // albedo x shadow, < 0: sky
@@ -454,17 +509,10 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
     hit_span(ground, &ground_rays_[static_cast<std::size_t>(j) * gw], gw, node_t.data(),
              node_x.data(), node_y.data());
     for (int i = 0; i < gw; ++i) {
-      node[i] = node_t[i] > 0.0f
-                    ? ground_albedo(node_x[i], node_y[i]) * shadow_factor(node_x[i], node_y[i])
-                    : -1.0f;
+      node[i] = node_t[i] > 0.0f ? frame.ground_albedo(node_x[i], node_y[i]) *
+                                       frame.shadow_factor(node_x[i], node_y[i])
+                                 : -1.0f;
     }
-  }
-  int bx0 = w, by0 = h, bx1 = -1, by1 = -1;  // union of the boards' boxes, px
-  for (const Surface& b : boards) {
-    bx0 = std::min(bx0, b.sx0 / s);
-    by0 = std::min(by0, b.sy0 / s);
-    bx1 = std::max(bx1, b.sx1 / s);
-    by1 = std::max(by1, b.sy1 / s);
   }
   // Node rows that see the sky somewhere: the horizon's pixels are shaded
   // one by one; every other row is the interpolated ground, with the
@@ -477,7 +525,6 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
   const int span = bx1 >= bx0 ? bx1 - bx0 + 1 : 0;
   const std::size_t nb = boards.size() + 1;  // ground first
   std::vector<float> span_t(nb * span), span_x(nb * span), span_y(nb * span);
-  cv::Mat classes(h, w, CV_8UC1);
   for (int py = 0; py < h; ++py) {
     float* out = radiance.ptr<float>(py);
     uint8_t* cls = classes.ptr<uint8_t>(py);
@@ -496,7 +543,7 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
         float value;
         uint8_t k = kGround;
         if (a < 0.0f || b < 0.0f || c < 0.0f || d < 0.0f) {
-          value = shade(ray[px].x, ray[px].y, px * s + s / 2, sy, k);  // horizon
+          value = frame.shade(ray[px].x, ray[px].y, px * s + s / 2, sy, k);  // horizon
         } else {
           value = (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy;
           if (board_row && px >= bx0 && px <= bx1) {
@@ -504,12 +551,12 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
             float gx = 0.0f, gy = 0.0f, gt = 0.0f;
             hit(ground, r, gt, gx, gy);  // in front: the nodes around are ground
             float albedo = 0.0f;
-            if (board_hit(r, px * s + s / 2, sy, gt * (1.0f + 1e-5f), albedo, k))
-              value = albedo * shadow_factor(gx, gy);
+            if (frame.board_hit(r, px * s + s / 2, sy, gt * (1.0f + 1e-5f), albedo, k))
+              value = albedo * frame.shadow_factor(gx, gy);
           }
         }
         cls[px] = k;
-        out[px] = value * light(px, dy * dy);
+        out[px] = value * frame.light(px, dy * dy);
       }
       continue;
     }
@@ -518,7 +565,7 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
       const float fx = (px & 1) ? 0.5f : 0.0f;
       const float a = n0[i], b = n0[i + 1], c = n1[i], d = n1[i + 1];
       const float value = (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy;
-      out[px] = value * light(px, dy * dy);
+      out[px] = value * frame.light(px, dy * dy);
     }
     std::fill(cls, cls + w, static_cast<uint8_t>(kGround));
     if (!board_row || span == 0) continue;
@@ -548,40 +595,54 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
       }
       if (!found) continue;
       cls[px] = k;
-      out[px] = (albedo * shadow_factor(span_x[j], span_y[j])) * light(px, dy * dy);
+      out[px] = (albedo * frame.shadow_factor(span_x[j], span_y[j])) * frame.light(px, dy * dy);
     }
   }
-  // Pass 2: supersample inside the boards' boxes where the 3x3 neighbourhood
-  // of centres is not of one class (an edge passes) or a tag is too small.
-  if (s > 1 && !boards.empty()) {
-    const float inv_samples = 1.0f / static_cast<float>(s * s);
-    for (int py = by0; py <= by1; ++py) {
-      const uint8_t* up = classes.ptr<uint8_t>(std::max(py - 1, 0));
-      const uint8_t* mid = classes.ptr<uint8_t>(py);
-      const uint8_t* down = classes.ptr<uint8_t>(std::min(py + 1, h - 1));
-      float* out = radiance.ptr<float>(py);
-      const float dy = static_cast<float>(py) + 0.5f - half_h;
-      for (int px = bx0; px <= bx1; ++px) {
-        const int l = std::max(px - 1, 0), r = std::min(px + 1, w - 1);
-        const uint8_t c = mid[px];
-        const bool uniform = c != kFine && up[l] == c && up[px] == c && up[r] == c && mid[l] == c &&
-                             mid[r] == c && down[l] == c && down[px] == c && down[r] == c;
-        if (uniform) continue;
-        float sum = 0.0f;
-        uint8_t unused = 0;
-        for (int j = 0; j < s; ++j) {
-          const int sy = py * s + j;
-          const cv::Point2f* ray_row = &rays_[static_cast<std::size_t>(sy) * sample_w_];
-          for (int i = 0; i < s; ++i) {
-            const cv::Point2f& ray = ray_row[px * s + i];
-            sum += shade(ray.x, ray.y, px * s + i, sy, unused);
-          }
-        }
-        out[px] = sum * inv_samples * light(px, dy * dy);
-      }
-    }
-  }
+}
 
+// Pass 2: supersample inside the boards' boxes where the 3x3 neighbourhood
+// of centres is not of one class (an edge passes) or a tag is too small.
+void Renderer::supersample_edges(const Frame& frame, const cv::Mat& classes,
+                                 cv::Mat& radiance) const {
+  const int s = options_.supersample;
+  const int w = calib_.width_px;
+  const int h = calib_.height_px;
+  const int bx0 = frame.bx0, by0 = frame.by0, bx1 = frame.bx1, by1 = frame.by1;
+  const float half_h = frame.half_h;
+  const float inv_samples = 1.0f / static_cast<float>(s * s);
+  for (int py = by0; py <= by1; ++py) {
+    const uint8_t* up = classes.ptr<uint8_t>(std::max(py - 1, 0));
+    const uint8_t* mid = classes.ptr<uint8_t>(py);
+    const uint8_t* down = classes.ptr<uint8_t>(std::min(py + 1, h - 1));
+    float* out = radiance.ptr<float>(py);
+    const float dy = static_cast<float>(py) + 0.5f - half_h;
+    for (int px = bx0; px <= bx1; ++px) {
+      const int l = std::max(px - 1, 0), r = std::min(px + 1, w - 1);
+      const uint8_t c = mid[px];
+      const bool uniform = c != kFine && up[l] == c && up[px] == c && up[r] == c && mid[l] == c &&
+                           mid[r] == c && down[l] == c && down[px] == c && down[r] == c;
+      if (uniform) continue;
+      float sum = 0.0f;
+      uint8_t unused = 0;
+      for (int j = 0; j < s; ++j) {
+        const int sy = py * s + j;
+        const cv::Point2f* ray_row = &rays_[static_cast<std::size_t>(sy) * sample_w_];
+        for (int i = 0; i < s; ++i) {
+          const cv::Point2f& ray = ray_row[px * s + i];
+          sum += frame.shade(ray.x, ray.y, px * s + i, sy, unused);
+        }
+      }
+      out[px] = sum * inv_samples * frame.light(px, dy * dy);
+    }
+  }
+}
+
+// The camera's imaging chain on the scene's radiance: defocus, motion blur
+// and rolling shutter, sensor noise, tone curve and quantisation, JPEG.
+cv::Mat Renderer::develop(cv::Mat& radiance, const Scene& scene,
+                          const Eigen::Isometry3d& world_from_camera,
+                          const std::optional<CameraMotion>& motion, const Imaging& imaging,
+                          uint64_t noise_seed) const {
   if (imaging.defocus_sigma_px > 0.0) {
     cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), imaging.defocus_sigma_px);
   }

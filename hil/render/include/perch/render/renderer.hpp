@@ -171,6 +171,22 @@ class Renderer {
   std::vector<Eigen::Vector3d> grid_rays_;  // every kGrid-th pixel, for the motion maps
   int grid_w_ = 0;
   int grid_h_ = 0;
+  // render() is these passes in turn (renderer.cpp): the geometry and
+  // visibility of the ground and the boards, the shading of the pixel
+  // centres, the supersampling of the edges, and the imaging chain (defocus,
+  // motion, noise, tone, JPEG).
+  struct Frame;
+  Frame frame_geometry(const Scene& scene, const Eigen::Isometry3d& world_from_camera,
+                       const Imaging& imaging) const;
+  void add_board(Frame& frame, const companion::PadLayout& pad,
+                 const Eigen::Isometry3d& world_from_camera,
+                 const Eigen::Isometry3d& camera_from_world,
+                 const Eigen::Isometry3d& world_from_pad, double margin_m) const;
+  void shade_centres(const Frame& frame, cv::Mat& radiance, cv::Mat& classes) const;
+  void supersample_edges(const Frame& frame, const cv::Mat& classes, cv::Mat& radiance) const;
+  cv::Mat develop(cv::Mat& radiance, const Scene& scene, const Eigen::Isometry3d& world_from_camera,
+                  const std::optional<CameraMotion>& motion, const Imaging& imaging,
+                  uint64_t noise_seed) const;
   void add_noise(cv::Mat& radiance, const Imaging& imaging, uint64_t noise_seed) const;
   cv::Mat tone_and_quantise(const cv::Mat& radiance, const Imaging& imaging) const;
   // The sub-frame warp (render_motion.cpp).
