@@ -311,39 +311,51 @@ void add_square_seeds(const TagDetection& d, const PadTag& tag, const Calibratio
   }
 }
 
-}  // namespace
-
-PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const PadLayout& pad,
-                            const Calibration& calib, const PoseHints& hints,
-                            const PoseConfig& config) {
-  PoseEstimate est;
+// The pad's points (pad frame) and where they were seen: pixels, and
+// normalised image coordinates (undistorted).
+struct Correspondences {
   std::vector<cv::Point3d> obj;
   std::vector<cv::Point2d> img_px;
+  std::vector<cv::Point2d> img;
+};
+
+// Step 1: every detected tag of the pad gives its four corners (and its
+// centre); est gets the tags used and the point count.
+Correspondences gather_points(const std::vector<TagDetection>& detections, const PadLayout& pad,
+                              const Calibration& calib, const PoseConfig& config,
+                              PoseEstimate& est) {
+  Correspondences c;
   for (const auto& d : detections) {
     const PadTag* tag = pad.find(d.id);
     if (!tag) continue;
     est.tag_ids.push_back(d.id);
     const auto corners = tag_corners_pad_m(*tag, tag->side_m);
     for (int k = 0; k < 4; ++k) {
-      obj.emplace_back(corners[k].x(), corners[k].y(), 0.0);
-      img_px.push_back(d.corners_px[k]);
+      c.obj.emplace_back(corners[k].x(), corners[k].y(), 0.0);
+      c.img_px.push_back(d.corners_px[k]);
     }
     if (config.use_centres) {
-      obj.emplace_back(tag->centre_pad_m.x(), tag->centre_pad_m.y(), 0.0);
-      img_px.push_back(d.centre_px);
+      c.obj.emplace_back(tag->centre_pad_m.x(), tag->centre_pad_m.y(), 0.0);
+      c.img_px.push_back(d.centre_px);
     }
   }
-  est.point_count = static_cast<int>(obj.size());
-  if (est.tag_ids.empty()) return est;  // kNoPadTags
+  est.point_count = static_cast<int>(c.obj.size());
+  if (est.tag_ids.empty()) return c;
+  cv::undistortPoints(c.img_px, c.img, cv::Mat(calib.camera_matrix()), calib.distortion_mat());
+  return c;
+}
 
-  std::vector<cv::Point2d> img;
-  cv::undistortPoints(img_px, img, cv::Mat(calib.camera_matrix()), calib.distortion_mat());
-
+// Step 2: the seeds. IPPE over all points, IPPE_SQUARE of every tag, and
+// the previous pose.
+std::vector<Candidate> seed_candidates(const Correspondences& c,
+                                       const std::vector<TagDetection>& detections,
+                                       const PadLayout& pad, const Calibration& calib,
+                                       const PoseHints& hints) {
   std::vector<Candidate> candidates;
   try {
     std::vector<cv::Mat> rvecs, tvecs;
-    if (obj.size() >= 4) {
-      cv::solvePnPGeneric(obj, img, cv::Matx33d::eye(), cv::noArray(), rvecs, tvecs, false,
+    if (c.obj.size() >= 4) {
+      cv::solvePnPGeneric(c.obj, c.img, cv::Matx33d::eye(), cv::noArray(), rvecs, tvecs, false,
                           cv::SOLVEPNP_IPPE);
       for (std::size_t i = 0; i < rvecs.size(); ++i) {
         candidates.push_back({cv::Vec3d(rvecs[i]), cv::Vec3d(tvecs[i]), PoseSeed::kIppeAll});
@@ -360,45 +372,48 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
     // Degenerate point sets; the previous pose may still serve as a seed.
   }
   if (hints.previous) {
-    Candidate c{{}, {}, PoseSeed::kPrevious};
-    from_pose(*hints.previous, c.rvec, c.tvec);
-    candidates.push_back(c);
+    Candidate p{{}, {}, PoseSeed::kPrevious};
+    from_pose(*hints.previous, p.rvec, p.tvec);
+    candidates.push_back(p);
   }
-  if (candidates.empty()) {
-    est.status = PoseStatus::kSolverFailed;
-    return est;
-  }
+  return candidates;
+}
 
+// Step 3: each seed refined over all points (LM); the best normalised RMS
+// (>= 1e299 when no candidate is in front of the camera).
+double refine_candidates(const Correspondences& c, std::vector<Candidate>& candidates) {
   double best_rms = 1e300;
-  for (auto& c : candidates) {
-    refine_lm(obj, img, c.rvec, c.tvec);
-    c.rms_norm = c.tvec[2] > 0.0 ? rms_normalised(obj, img, c.rvec, c.tvec) : 1e300;
-    best_rms = std::min(best_rms, c.rms_norm);
+  for (auto& cand : candidates) {
+    refine_lm(c.obj, c.img, cand.rvec, cand.tvec);
+    cand.rms_norm = cand.tvec[2] > 0.0 ? rms_normalised(c.obj, c.img, cand.rvec, cand.tvec) : 1e300;
+    best_rms = std::min(best_rms, cand.rms_norm);
   }
-  if (!(best_rms < 1e299)) {
-    est.status = PoseStatus::kSolverFailed;
-    return est;
-  }
+  return best_rms;
+}
 
-  // The planar ambiguity. The reprojection decides when the best pose on
-  // the other branch (a different local minimum) is worse by more than
-  // ambiguity_sigmas corner sigmas in total squared error; otherwise the
-  // attitude, else continuity with the previous pose, else nothing does.
-  const double f_px = 0.5 * (calib.fx_px + calib.fy_px);
+// Step 4: the planar ambiguity. The reprojection decides when the best pose
+// on the other branch (a different local minimum) is worse by more than
+// ambiguity_sigmas corner sigmas in total squared error; otherwise the
+// attitude, else continuity with the previous pose, else nothing does.
+// Fills est's branch gap, normal sigma, mirror half angle and choice, and
+// returns the chosen candidate.
+const Candidate* choose_branch(const Correspondences& c, const std::vector<Candidate>& candidates,
+                               double best_rms, double f_px, const PoseHints& hints,
+                               const PoseConfig& config, PoseEstimate& est) {
   const Candidate* best = &candidates.front();
-  for (const auto& c : candidates) {
-    if (c.rms_norm < best->rms_norm) best = &c;
+  for (const auto& cand : candidates) {
+    if (cand.rms_norm < best->rms_norm) best = &cand;
   }
   const PadPose best_pose = to_pose(best->rvec, best->tvec);
   double other_rms = -1.0;  // normalised
-  for (const auto& c : candidates) {
-    if (rotation_angle(to_pose(c.rvec, c.tvec).rotation_camera_from_pad,
+  for (const auto& cand : candidates) {
+    if (rotation_angle(to_pose(cand.rvec, cand.tvec).rotation_camera_from_pad,
                        best_pose.rotation_camera_from_pad) > kSameBranchRad &&
-        (other_rms < 0.0 || c.rms_norm < other_rms)) {
-      other_rms = c.rms_norm;
+        (other_rms < 0.0 || cand.rms_norm < other_rms)) {
+      other_rms = cand.rms_norm;
     }
   }
-  const double n_pts = static_cast<double>(obj.size());
+  const double n_pts = static_cast<double>(c.obj.size());
   const double gap_px2 =
       other_rms < 0.0 ? 1e300 : n_pts * f_px * f_px * (other_rms * other_rms - best_rms * best_rms);
   // Corner noise for the decision: the fit's own residual (corrected for
@@ -412,9 +427,9 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
   // an error of ambiguity_sigmas sigmas can neither reach halfway to the
   // mirror pose (the mirror of the normal about the line of sight to the
   // points' centroid) nor exceed flip_tolerance_rad.
-  est.normal_sigma_rad = normal_sigma_rad(obj, best->rvec, best->tvec, sigma_px / f_px);
+  est.normal_sigma_rad = normal_sigma_rad(c.obj, best->rvec, best->tvec, sigma_px / f_px);
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const auto& p : obj)
+  for (const auto& p : c.obj)
     centroid += best_pose.rotation_camera_from_pad * Eigen::Vector3d(p.x, p.y, p.z);
   centroid = centroid / n_pts + best_pose.landing_point_camera_m;
   est.mirror_half_angle_rad = std::acos(std::clamp(
@@ -437,9 +452,9 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
   }
   if (est.choice == BranchChoice::kAttitude || est.choice == BranchChoice::kPrevious) {
     double chosen_score = 1e300;
-    for (const auto& c : candidates) {
-      if (c.rms_norm > best_rms + tol) continue;
-      const PadPose p = to_pose(c.rvec, c.tvec);
+    for (const auto& cand : candidates) {
+      if (cand.rms_norm > best_rms + tol) continue;
+      const PadPose p = to_pose(cand.rvec, cand.tvec);
       const double score =
           est.choice == BranchChoice::kAttitude
               ? std::acos(std::clamp(
@@ -448,37 +463,76 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
                                hints.previous->rotation_camera_from_pad);
       if (score < chosen_score) {
         chosen_score = score;
-        chosen = &c;
+        chosen = &cand;
       }
     }
   }
+  return chosen;
+}
+
+// The RMS (px) of the best candidate on the other branch than `pose`: the
+// best whose normal differs noticeably; -1 when there is none.
+double alternative_rms_px(const std::vector<Candidate>& candidates, const PadPose& pose,
+                          double f_px) {
+  double alternative = -1.0;
+  for (const auto& cand : candidates) {
+    const PadPose p = to_pose(cand.rvec, cand.tvec);
+    if (rotation_angle(p.rotation_camera_from_pad, pose.rotation_camera_from_pad) >
+        kSameBranchRad) {
+      const double r = cand.rms_norm * f_px;
+      if (alternative < 0.0 || r < alternative) alternative = r;
+    }
+  }
+  return alternative;
+}
+
+// The reprojection RMS in pixels with the full camera model.
+double reprojection_rms_px(const Correspondences& c, const cv::Vec3d& rvec, const cv::Vec3d& tvec,
+                           const Calibration& calib) {
+  std::vector<cv::Point2d> proj;
+  cv::projectPoints(c.obj, rvec, tvec, cv::Mat(calib.camera_matrix()), calib.distortion_mat(),
+                    proj);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < c.obj.size(); ++i) {
+    const cv::Point2d d = proj[i] - c.img_px[i];
+    sum += d.dot(d);
+  }
+  return std::sqrt(sum / static_cast<double>(c.obj.size()));
+}
+
+}  // namespace
+
+PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const PadLayout& pad,
+                            const Calibration& calib, const PoseHints& hints,
+                            const PoseConfig& config) {
+  PoseEstimate est;
+  const Correspondences c = gather_points(detections, pad, calib, config, est);
+  if (est.tag_ids.empty()) return est;  // kNoPadTags
+  std::vector<Candidate> candidates = seed_candidates(c, detections, pad, calib, hints);
+  if (candidates.empty()) {
+    est.status = PoseStatus::kSolverFailed;
+    return est;
+  }
+  const double best_rms = refine_candidates(c, candidates);
+  if (!(best_rms < 1e299)) {
+    est.status = PoseStatus::kSolverFailed;
+    return est;
+  }
+  const double f_px = 0.5 * (calib.fx_px + calib.fy_px);
+  const Candidate* chosen = choose_branch(c, candidates, best_rms, f_px, hints, config, est);
   est.seed = chosen->seed;
+  // Step 5: the chosen pose, refined with the attitude's pad normal as a
+  // prior when there is one.
   cv::Vec3d rvec = chosen->rvec;
   cv::Vec3d tvec = chosen->tvec;
   if (hints.pad_normal_camera && config.normal_prior_sigma_rad > 0.0) {
-    refine_with_normal_prior(obj, img, f_px, *hints.pad_normal_camera, config, rvec, tvec);
+    refine_with_normal_prior(c.obj, c.img, f_px, *hints.pad_normal_camera, config, rvec, tvec);
     est.normal_prior_used = true;
   }
   est.pose = to_pose(rvec, tvec);
-  // The other branch: the best candidate whose normal differs noticeably.
-  for (const auto& c : candidates) {
-    const PadPose p = to_pose(c.rvec, c.tvec);
-    if (rotation_angle(p.rotation_camera_from_pad, est.pose.rotation_camera_from_pad) >
-        kSameBranchRad) {
-      const double r = c.rms_norm * f_px;
-      if (est.alternative_rms_px < 0.0 || r < est.alternative_rms_px) est.alternative_rms_px = r;
-    }
-  }
-
-  // Reported RMS in pixels with the full camera model.
-  std::vector<cv::Point2d> proj;
-  cv::projectPoints(obj, rvec, tvec, cv::Mat(calib.camera_matrix()), calib.distortion_mat(), proj);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < obj.size(); ++i) {
-    const cv::Point2d d = proj[i] - img_px[i];
-    sum += d.dot(d);
-  }
-  est.rms_px = std::sqrt(sum / static_cast<double>(obj.size()));
+  est.alternative_rms_px = alternative_rms_px(candidates, est.pose, f_px);
+  // Step 6: the gate.
+  est.rms_px = reprojection_rms_px(c, rvec, tvec, calib);
   if (!(est.rms_px <= config.max_rms_px)) {
     est.status = PoseStatus::kRmsTooHigh;
   } else if (est.choice == BranchChoice::kUndecided) {
