@@ -48,7 +48,7 @@ ContactResult ground_contact(const RigidBodyState& s, const ContactSpec& spec,
     const double surface = terrain.support_down_m(p.x(), p.y(), p.z());
     const double depth = p.z() - surface;
     if (depth <= 0) continue;
-    const Eigen::Vector3d v = s.vel_ned_mps + r_nb * s.rate_body_rps.cross(foot);
+    const Eigen::Vector3d v = s.vel_ned_mps + r_nb * s.rate_body_radps.cross(foot);
     const double fn =
         std::max(0.0, spec.stiffness_n_per_m * depth + spec.damping_n_s_per_m * v.z());
     if (fn <= 0) continue;

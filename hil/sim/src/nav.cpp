@@ -13,7 +13,7 @@ NavFilter::NavFilter(const NavConfig& cfg, Rng rng) : cfg_(cfg), rng_(rng) {
   pos_raw_ = {cfg_.pos_h_sigma_m * px, cfg_.pos_h_sigma_m * py, cfg_.pos_v_sigma_m * pz};
   pos_err_ = pos_raw_;
   const double bx = rng_.normal(), by = rng_.normal(), bz = rng_.normal();
-  bias_res_ = cfg_.gyro_bias_residual_rps * Eigen::Vector3d(bx, by, bz);
+  bias_res_ = cfg_.gyro_bias_residual_radps * Eigen::Vector3d(bx, by, bz);
 }
 
 double NavFilter::gm(double x, double dt, double tau, double sigma) {
@@ -22,7 +22,7 @@ double NavFilter::gm(double x, double dt, double tau, double sigma) {
 }
 
 NavSolution NavFilter::update(uint64_t time_us, double dt_s, const RigidBodyState& truth,
-                              const ImuSample& imu, const Eigen::Vector3d& true_gyro_bias_rps) {
+                              const ImuSample& imu, const Eigen::Vector3d& true_gyro_bias_radps) {
   for (int i = 0; i < 2; ++i)
     att_err_[i] = gm(att_err_[i], dt_s, cfg_.tilt_tau_s, cfg_.tilt_sigma_rad);
   att_err_[2] = gm(att_err_[2], dt_s, cfg_.yaw_tau_s, cfg_.yaw_sigma_rad);
@@ -40,7 +40,7 @@ NavSolution NavFilter::update(uint64_t time_us, double dt_s, const RigidBodyStat
   const Eigen::Quaterniond dq(Eigen::AngleAxisd(
       att_err_.norm(), att_err_.norm() > 0 ? att_err_.normalized() : Eigen::Vector3d::UnitZ()));
   n.q_ned_body = (dq * truth.q_ned_body).normalized();
-  n.rate_body_rps = imu.gyro_body_rps - (true_gyro_bias_rps + bias_res_);
+  n.rate_body_radps = imu.gyro_body_radps - (true_gyro_bias_radps + bias_res_);
   n.vel_ned_mps = truth.vel_ned_mps + vel_err_;
   n.pos_ned_m = truth.pos_ned_m + pos_err_;
   n.accel_ned_mps2 = n.q_ned_body * imu.accel_body_mps2 + Eigen::Vector3d(0, 0, kGravity_mps2);

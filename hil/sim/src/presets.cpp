@@ -62,7 +62,7 @@ Airframe preset_x8() {
   a.motor.thrust_expo = 0.65;
   a.drag.cd_area_body_m2 = {0.06, 0.06, 0.15};
   a.drag.rotor_drag_s_per_m = 0.03;
-  a.drag.rate_damping_nm_per_rps = 0.005;
+  a.drag.rate_damping_nm_per_radps = 0.005;
   const double cg_height_m = 0.18;
   a.contact = make_contact(a.mass.mass_kg, 0.12, 0.14, cg_height_m);
   a.camera_pos_body_m = {0.0, 0.0, cg_height_m - 0.092};
@@ -85,7 +85,7 @@ Airframe preset_qav210() {
   a.motor.thrust_expo = 0.65;
   a.drag.cd_area_body_m2 = {0.02, 0.02, 0.05};
   a.drag.rotor_drag_s_per_m = 0.03;
-  a.drag.rate_damping_nm_per_rps = 0.0005;
+  a.drag.rate_damping_nm_per_radps = 0.0005;
   const double cg_height_m = 0.07;
   a.contact = make_contact(a.mass.mass_kg, 0.07, 0.07, cg_height_m);
   a.camera_pos_body_m = {0.03, 0.0, cg_height_m - 0.05};

@@ -9,10 +9,11 @@ RigidBodyDerivative derivative(const RigidBodyState& s, const MassProperties& m,
   RigidBodyDerivative d;
   d.pos_dot = s.vel_ned_mps;
   d.vel_dot = w.force_ned_n / m.mass_kg + Eigen::Vector3d(0, 0, kGravity_mps2);
-  const Eigen::Quaterniond omega(0, s.rate_body_rps.x(), s.rate_body_rps.y(), s.rate_body_rps.z());
+  const Eigen::Quaterniond omega(0, s.rate_body_radps.x(), s.rate_body_radps.y(),
+                                 s.rate_body_radps.z());
   const Eigen::Quaterniond qd = s.q_ned_body * omega;
   d.q_dot = 0.5 * Eigen::Vector4d(qd.w(), qd.x(), qd.y(), qd.z());
-  const Eigen::Vector3d& r = s.rate_body_rps;
+  const Eigen::Vector3d& r = s.rate_body_radps;
   d.rate_dot =
       m.inertia_body_kgm2.inverse() * (w.torque_body_nm - r.cross(m.inertia_body_kgm2 * r));
   return d;
@@ -25,7 +26,7 @@ RigidBodyState advance(const RigidBodyState& s, const RigidBodyDerivative& d, do
   o.q_ned_body =
       Eigen::Quaterniond(s.q_ned_body.w() + h * d.q_dot(0), s.q_ned_body.x() + h * d.q_dot(1),
                          s.q_ned_body.y() + h * d.q_dot(2), s.q_ned_body.z() + h * d.q_dot(3));
-  o.rate_body_rps = s.rate_body_rps + h * d.rate_dot;
+  o.rate_body_radps = s.rate_body_radps + h * d.rate_dot;
   return o;
 }
 

@@ -51,7 +51,7 @@ const SensorFrame& Simulation::step(const std::vector<double>& motor_command) {
     const Eigen::Vector3d wind = wind_.step(h, vehicle_.cg_agl_m());
     vehicle_.step(h, motor_command, wind);
     time_us_ += cfg_.physics_dt_us;
-    rate_sum += vehicle_.state().rate_body_rps;
+    rate_sum += vehicle_.state().rate_body_radps;
     force_sum += vehicle_.specific_force_body_mps2();
 
     const int feet = vehicle_.feet_in_contact();
@@ -69,7 +69,7 @@ const SensorFrame& Simulation::step(const std::vector<double>& motor_command) {
   const double dt = sensor_period_us_ * 1e-6;
   const bool spinning = vehicle_.rotors().total_thrust_n() > 0.05 * cfg_.airframe.mass.mass_kg;
   sensors_.imu = imu_.sample(time_us_, dt, rate_sum / n, force_sum / n, spinning);
-  sensors_.nav = nav_.update(time_us_, dt, vehicle_.state(), sensors_.imu, imu_.gyro_bias_rps());
+  sensors_.nav = nav_.update(time_us_, dt, vehicle_.state(), sensors_.imu, imu_.gyro_bias_radps());
   std::vector<double> thrust(vehicle_.rotors().size());
   for (size_t i = 0; i < thrust.size(); ++i)
     thrust[i] = vehicle_.rotors().thrust_n(i);

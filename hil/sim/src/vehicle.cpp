@@ -39,7 +39,7 @@ Wrench Vehicle::wrench(const RigidBodyState& s, const Eigen::Vector3d& wind_ned_
   f_body -= d.rotor_drag_s_per_m * thrust * Eigen::Vector3d(va.x(), va.y(), 0);
   Wrench w;
   w.force_ned_n = r_nb * f_body;
-  w.torque_body_nm = rotors_.torque_body_nm() - d.rate_damping_nm_per_rps * s.rate_body_rps;
+  w.torque_body_nm = rotors_.torque_body_nm() - d.rate_damping_nm_per_radps * s.rate_body_radps;
   ContactResult c = ground_contact(s, airframe_.contact, terrain_);
   w.force_ned_n += c.wrench.force_ned_n;
   w.torque_body_nm += c.wrench.torque_body_nm;

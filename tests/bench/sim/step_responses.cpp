@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
         y.push_back(rpy.x());
         f << loop.time_s() - t0 << ',' << (loop.time_s() >= t0 ? step_deg : 0) << ',' << rpy.x()
           << ',' << loop.fc().status().rate_target_body_rps.x() * 180 / M_PI << ','
-          << loop.sim().truth().body.rate_body_rps.x() * 180 / M_PI << '\n';
+          << loop.sim().truth().body.rate_body_radps.x() * 180 / M_PI << '\n';
       }
       const Metrics m = metrics(t, y, t0, 0.0, step_deg);
       std::printf("%-7s roll 10deg   rise %.3f s  overshoot %4.1f %%  settle(5%%) %.3f s\n", v.name,

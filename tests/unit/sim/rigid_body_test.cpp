@@ -22,21 +22,21 @@ TEST(RigidBody, FreeFallMatchesClosedForm) {
 
 TEST(RigidBody, TorqueFreeTumbleConservesMomentumAndEnergy) {
   RigidBodyState s;
-  s.rate_body_rps = {0.3, 2.0, 0.1};  // near the unstable intermediate axis
+  s.rate_body_radps = {0.3, 2.0, 0.1};  // near the unstable intermediate axis
   MassProperties m;
   m.inertia_body_kgm2 = Eigen::Vector3d(0.02, 0.03, 0.05).asDiagonal();
   const auto momentum_ned = [&](const RigidBodyState& x) {
-    return Eigen::Vector3d(x.q_ned_body * (m.inertia_body_kgm2 * x.rate_body_rps));
+    return Eigen::Vector3d(x.q_ned_body * (m.inertia_body_kgm2 * x.rate_body_radps));
   };
   const auto energy = [&](const RigidBodyState& x) {
-    return 0.5 * x.rate_body_rps.dot(m.inertia_body_kgm2 * x.rate_body_rps);
+    return 0.5 * x.rate_body_radps.dot(m.inertia_body_kgm2 * x.rate_body_radps);
   };
   const Eigen::Vector3d l0 = momentum_ned(s);
   const double e0 = energy(s);
   double max_rate_x = 0;
   for (int i = 0; i < 10000; ++i) {
     s = rk4_step(s, m, 0.001, [](const RigidBodyState&) { return Wrench{}; });
-    max_rate_x = std::max(max_rate_x, std::abs(s.rate_body_rps.x()));
+    max_rate_x = std::max(max_rate_x, std::abs(s.rate_body_radps.x()));
   }
   EXPECT_LT((momentum_ned(s) - l0).norm(), 1e-6 * l0.norm());
   EXPECT_NEAR(energy(s), e0, 1e-6 * e0);
@@ -54,7 +54,7 @@ TEST(RigidBody, BodyTorqueSpinsAboutBodyAxis) {
   for (int i = 0; i < 100; ++i)
     s = rk4_step(s, m, 0.001, [&](const RigidBodyState&) { return w; });
   // ω = τ/I t = 0.1 rad/s, φ = ½ τ/I t² = 0.005 rad.
-  EXPECT_NEAR(s.rate_body_rps.x(), 0.1, 1e-9);
+  EXPECT_NEAR(s.rate_body_radps.x(), 0.1, 1e-9);
   const Eigen::Vector3d rpy = euler_rpy_rad(s.q_ned_body);
   EXPECT_NEAR(rpy.x(), 0.005, 1e-6);
   EXPECT_NEAR(rpy.z(), M_PI / 2, 1e-6);

@@ -15,27 +15,27 @@ TEST(Imu, StationaryNoiseMatchesDensityAndBiasIsConstantish) {
   ImuConfig cfg;
   cfg.vibration_accel_sigma_mps2 = 0.3;
   Imu imu(cfg, Rng(5));
-  const Eigen::Vector3d bg = imu.gyro_bias_rps();
+  const Eigen::Vector3d bg = imu.gyro_bias_radps();
   const int n = 40000;
   Eigen::Vector3d s = Eigen::Vector3d::Zero(), s2 = Eigen::Vector3d::Zero();
   Eigen::Vector3d as2 = Eigen::Vector3d::Zero();
   const Eigen::Vector3d f(0, 0, -kGravity_mps2);
   for (int i = 0; i < n; ++i) {
     const ImuSample x = imu.sample(i * 2500, 0.0025, Eigen::Vector3d::Zero(), f, false);
-    s += x.gyro_body_rps;
-    s2 += x.gyro_body_rps.cwiseProduct(x.gyro_body_rps);
+    s += x.gyro_body_radps;
+    s2 += x.gyro_body_radps.cwiseProduct(x.gyro_body_radps);
     const Eigen::Vector3d da = x.accel_body_mps2 - f - imu.accel_bias_mps2();
     as2 += da.cwiseProduct(da);
   }
   const Eigen::Vector3d mean = s / n;
-  const double expected_sigma = cfg.gyro_noise_density_rps_rthz * std::sqrt(200.0);
+  const double expected_sigma = cfg.gyro_noise_density_radps_rthz * std::sqrt(200.0);
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(mean[i], bg[i], 5 * expected_sigma / std::sqrt(n) + 1e-4);
     EXPECT_NEAR(std::sqrt(s2[i] / n - mean[i] * mean[i]), expected_sigma, 0.1 * expected_sigma);
     // Motors stopped: no vibration, only the white noise.
     EXPECT_NEAR(std::sqrt(as2[i] / n), cfg.accel_noise_density_mps2_rthz * std::sqrt(200.0), 0.01);
   }
-  EXPECT_LT((imu.gyro_bias_rps() - bg).norm(), 1e-3);
+  EXPECT_LT((imu.gyro_bias_radps() - bg).norm(), 1e-3);
 }
 
 TEST(Nav, ErrorsAreBoundedAndTimeCorrelated) {
@@ -50,13 +50,13 @@ TEST(Nav, ErrorsAreBoundedAndTimeCorrelated) {
   const int n = 400 * 600;  // ten minutes
   for (int i = 0; i < n; ++i) {
     const ImuSample s = imu.sample(i * 2500, 0.0025, Eigen::Vector3d::Zero(), f, true);
-    const NavSolution out = nav.update(i * 2500, 0.0025, truth, s, imu.gyro_bias_rps());
+    const NavSolution out = nav.update(i * 2500, 0.0025, truth, s, imu.gyro_bias_radps());
     const Eigen::Vector3d err = out.pos_ned_m - truth.pos_ned_m;
     if (i > 0) max_step = std::max(max_step, (err - prev).norm());
     prev = err;
     vel_sq += (out.vel_ned_mps - truth.vel_ned_mps).squaredNorm();
     // Rates are bias-corrected: only noise and the small residual remain.
-    ASSERT_LT(out.rate_body_rps.norm(), 0.02);
+    ASSERT_LT(out.rate_body_radps.norm(), 0.02);
     ASSERT_NEAR(out.accel_ned_mps2.z(), 0.0, 2.0);
   }
   // Position error moves smoothly (GPS-grade random walk, not white noise).

@@ -28,7 +28,7 @@ TEST(Simulation, SameSeedReplaysBitForBitAndOtherSeedsDiffer) {
   }
   EXPECT_EQ(a.time_us(), 1000000u);
   EXPECT_EQ(a.truth().body.pos_ned_m, b.truth().body.pos_ned_m);
-  EXPECT_EQ(a.sensors().imu.gyro_body_rps, b.sensors().imu.gyro_body_rps);
+  EXPECT_EQ(a.sensors().imu.gyro_body_radps, b.sensors().imu.gyro_body_radps);
   EXPECT_EQ(a.sensors().nav.pos_ned_m, b.sensors().nav.pos_ned_m);
   EXPECT_NE(a.truth().body.pos_ned_m, c.truth().body.pos_ned_m);
 }

@@ -79,7 +79,7 @@ TEST(Vehicle, OpenLoopHoverAtHoverCommand) {
     EXPECT_NEAR(v.state().vel_ned_mps.z(), vz_after_spinup, 0.03) << a.name;
     EXPECT_LE(v.state().vel_ned_mps.z(), vz_after_spinup) << a.name;  // drag only slows it
     EXPECT_NEAR(v.specific_force_body_mps2().z(), -kGravity_mps2, 0.02) << a.name;
-    EXPECT_LT(v.state().rate_body_rps.norm(), 1e-9) << a.name;
+    EXPECT_LT(v.state().rate_body_radps.norm(), 1e-9) << a.name;
   }
 }
 

@@ -51,7 +51,7 @@ sim::SimConfig sim_config(const Scenario& s, uint32_t run) {
   c.wind.gust_mps = s.wind.gust_mps;
   c.wind.direction_deg = s.wind.direction_deg;
   c.wind.shear_roughness_m = s.wind.shear_roughness_m;
-  c.imu.gyro_noise_density_rps_rthz *= s.sensors.imu_noise_scale;
+  c.imu.gyro_noise_density_radps_rthz *= s.sensors.imu_noise_scale;
   c.imu.accel_noise_density_mps2_rthz *= s.sensors.imu_noise_scale;
   c.nav.vel_h_sigma_mps = s.sensors.nav_vel_sigma_mps;
   c.nav.vel_v_sigma_mps = s.sensors.nav_vel_sigma_mps;

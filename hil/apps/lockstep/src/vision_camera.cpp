@@ -71,9 +71,9 @@ class VisionCamera : public VisionSource {
     render::CameraMotion motion;
     const Eigen::Matrix3d r_nb = truth.q_ned_body.toRotationMatrix();
     motion.velocity_world_mps =
-        truth.vel_ned_mps + r_nb * truth.rate_body_rps.cross(mount_.lever_arm_body_m);
+        truth.vel_ned_mps + r_nb * truth.rate_body_radps.cross(mount_.lever_arm_body_m);
     motion.angular_velocity_camera_radps =
-        mount_.rotation_body_from_camera.transpose() * truth.rate_body_rps;
+        mount_.rotation_body_from_camera.transpose() * truth.rate_body_radps;
     const cv::Mat gray = renderer_->render(scene_, render::camera_pose(world_from_body, mount_),
                                            motion, imaging_, seed_ * 1000003ULL + counters_.frames);
     counters_.last_frame_mean_dn = cv::mean(gray)[0];

@@ -21,18 +21,18 @@ namespace perch::sim {
 
 struct ImuConfig {
   double rate_hz = 400.0;
-  double gyro_noise_density_rps_rthz = 8.7e-5;    // 0.005 °/s/√Hz
+  double gyro_noise_density_radps_rthz = 8.7e-5;  // 0.005 °/s/√Hz
   double accel_noise_density_mps2_rthz = 3.9e-3;  // 400 µg/√Hz
-  double gyro_bias_sigma_rps = 8.7e-4;            // 0.05 °/s residual
+  double gyro_bias_sigma_radps = 8.7e-4;          // 0.05 °/s residual
   double accel_bias_sigma_mps2 = 0.05;            // ≈5 mg residual
-  double gyro_bias_walk_rps_rts = 1.0e-5;
+  double gyro_bias_walk_radps_rts = 1.0e-5;
   double accel_bias_walk_mps2_rts = 1.0e-4;
   double vibration_accel_sigma_mps2 = 0.3;  // airframe vibration, white
 };
 
 struct ImuSample {
   uint64_t time_us = 0;
-  Eigen::Vector3d gyro_body_rps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_body_radps = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();  // specific force
 };
 
@@ -41,9 +41,9 @@ class Imu {
   Imu(const ImuConfig& cfg, Rng rng);
 
   /// One sample from the interval-averaged truth; `dt_s` is the interval.
-  ImuSample sample(uint64_t time_us, double dt_s, const Eigen::Vector3d& rate_body_rps,
+  ImuSample sample(uint64_t time_us, double dt_s, const Eigen::Vector3d& rate_body_radps,
                    const Eigen::Vector3d& specific_force_body_mps2, bool motors_spinning);
-  const Eigen::Vector3d& gyro_bias_rps() const { return bg_; }
+  const Eigen::Vector3d& gyro_bias_radps() const { return bg_; }
   const Eigen::Vector3d& accel_bias_mps2() const { return ba_; }
   const ImuConfig& config() const { return cfg_; }
 

@@ -39,13 +39,13 @@ struct NavConfig {
   double pos_v_sigma_m = 0.3;
   double pos_v_tau_s = 60.0;
   double pos_smooth_tau_s = 10.0;
-  double gyro_bias_residual_rps = 1.7e-4;  // 0.01 °/s
+  double gyro_bias_residual_radps = 1.7e-4;  // 0.01 °/s
 };
 
 struct NavSolution {
   uint64_t time_us = 0;
   Eigen::Quaterniond q_ned_body = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d rate_body_rps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rate_body_radps = Eigen::Vector3d::Zero();
   Eigen::Vector3d vel_ned_mps = Eigen::Vector3d::Zero();
   Eigen::Vector3d pos_ned_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_ned_mps2 = Eigen::Vector3d::Zero();  // kinematic, gravity removed
@@ -57,7 +57,7 @@ class NavFilter {
   NavFilter(const NavConfig& cfg, Rng rng);
 
   NavSolution update(uint64_t time_us, double dt_s, const RigidBodyState& truth,
-                     const ImuSample& imu, const Eigen::Vector3d& true_gyro_bias_rps);
+                     const ImuSample& imu, const Eigen::Vector3d& true_gyro_bias_radps);
   const Eigen::Vector3d& pos_error_ned_m() const { return pos_err_; }
   const Eigen::Vector3d& vel_error_ned_mps() const { return vel_err_; }
   const Eigen::Vector3d& att_error_rad() const { return att_err_; }

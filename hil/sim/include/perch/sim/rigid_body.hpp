@@ -19,7 +19,7 @@ struct RigidBodyState {
   Eigen::Vector3d pos_ned_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d vel_ned_mps = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_ned_body = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d rate_body_rps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rate_body_radps = Eigen::Vector3d::Zero();
 };
 
 struct MassProperties {

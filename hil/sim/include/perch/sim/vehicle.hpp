@@ -27,7 +27,7 @@ namespace perch::sim {
 struct DragSpec {
   Eigen::Vector3d cd_area_body_m2 = Eigen::Vector3d::Zero();
   double rotor_drag_s_per_m = 0.0;
-  double rate_damping_nm_per_rps = 0.0;
+  double rate_damping_nm_per_radps = 0.0;
   double air_density_kg_per_m3 = 1.225;
 };
 
