@@ -12,7 +12,8 @@ add_library(perch_render
   src/tag_bitmap.cpp
   src/renderer.cpp
   src/camera_pose.cpp
-  src/render_motion.cpp)
+  src/render_motion.cpp
+  src/render_shading.cpp)
 add_library(perch::render ALIAS perch_render)
 target_include_directories(perch_render PUBLIC include)
 target_link_libraries(perch_render PUBLIC perch::render_imaging perch::companion_config perch::geometry
