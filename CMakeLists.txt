@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch: precision landing of sensor-carrying multirotors on AprilTag pads.
 #
 # One project, three programs (firmware library, companion service, HIL

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch_add_components(<folder> <child>...)
 #
 # Adds <folder>/<child> for each listed child, in the order given (the order

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Test helpers shared by every component.
 #
 #   perch_add_gtest(<name> SOURCES <files...> LIBS <targets...> [LABELS <l...>])

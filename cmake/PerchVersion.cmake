@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The one version of perch: the top-level project(VERSION). Everything that
 # shows or stamps a version reads it from here:
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Warnings are errors on gcc. Third-party headers come in as SYSTEM includes
 # through their imported targets, so only perch's own code is held to this.
 set(PERCH_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor

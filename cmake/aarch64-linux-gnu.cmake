@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Toolchain file for 64-bit Arm Linux (the companion computers: Raspberry Pi
 # 4/5, Jetson) with Debian's cross compiler (crossbuild-essential-arm64,
 # gcc 12, its own C library in /usr/aarch64-linux-gnu) against the folder of

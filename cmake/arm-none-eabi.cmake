@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Toolchain file for Debian's gcc-arm-none-eabi (12.x) and newlib-nano.
 #
 #   PERCH_ARM_CPU=cortex-m4f: -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Makes the folder of Debian 12 arm64 packages that the `arm64` preset builds
 # against (cmake/aarch64-linux-gnu.cmake) and that qemu-aarch64 runs the
 # tests in (-L). The cross compiler and qemu-user themselves come from

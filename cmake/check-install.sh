@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # The install tree of a build, checked as an integrator and a vehicle would
 # use it (ctest packaging_install; tests/unit/packaging/CMakeLists.txt):
 #   1. cmake --install into a scratch folder (DESTDIR): every program, data file,

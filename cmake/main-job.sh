@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # The README's main job: one precision landing in real time. perch-hil land
 # runs the simulated flight controller (hosting the firmware library at
 # 400 Hz) on the master side of a pseudo-terminal and starts the real

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Writes a section-1 manual page from a program's own --help (the reference
 # text of every perch program), so that `man perch-companion` on the vehicle
 # shows what `perch-companion --help` shows. Run as a script:

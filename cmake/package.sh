@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the Debian packages perch-companion, perch-tools and libperch-fw-dev
 # into build-package/ (packaging/CMakeLists.txt says what each holds) and
 # runs lintian on them when it is installed.

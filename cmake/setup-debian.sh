@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs every Debian 12 package perch needs to build, test and run.
 # Idempotent: when everything is already installed it only checks and exits,
 # and it runs `apt-get update` only when something is missing.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Cross builds for both Cortex-M presets, then their tests under qemu:
 # fixture replay compared with the host, no-heap/no-exception symbol check,
 # size report (build-arm-*/firmware_size_*.txt).

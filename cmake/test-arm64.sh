@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # arm64 Linux (the companion computers): cross build with Debian's
 # aarch64-linux-gnu gcc against Debian 12's arm64 libraries (the folder that
 # cmake/arm64-sysroot.sh makes; `./perch-dev test` makes it in its install

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Every unit test again under AddressSanitizer + UBSan.
 set -eu
 JOBS="${PERCH_JOBS:-$(nproc)}"

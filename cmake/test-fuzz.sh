@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzzes, with libFuzzer under ASan + UBSan, for a bounded time each:
 #   - the MAVLink parser, signed and unsigned frames (PERCH_FUZZ_SECONDS,
 #     default 60) and perch-mav's JSON codec (PERCH_FUZZ_JSON_SECONDS,

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Evidence for issue 17 (not part of ./perch-dev test: it needs the Debian
 # mirror and root): the .deb packages installed by apt into a clean Debian 12
 # root made by debootstrap, and the installed programs run there against

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The onboard service, one library per folder (each with its README), in
 # dependency order: errors and the one YAML reader (util), configuration
 # files, the vision pipeline, camera sources,

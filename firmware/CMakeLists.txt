@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::firmware — the freestanding precision-landing library.
 add_library(perch_firmware STATIC
   src/params.cpp

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # mavlink_defs: the MAVLink contract between companion and flight controller.
 #
 #   perch::mavlink       framing runtime + generated message headers

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Install rules and Debian packages (issue 17), in one place: every
 # program's, the firmware library's and the data files' destinations, and
 # the three packages CPack makes of them.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # CPack: three Debian packages from the install components (CMakeLists.txt).
 # CPack indents the long descriptions itself: their lines start unindented.
 set(CPACK_GENERATOR DEB)

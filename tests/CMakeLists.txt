@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Each component's tests live in their own sub-folder (unit/<c>, hil/<c>,
 # bench/<c>, fuzz/<c>), listed here explicitly; configuring fails if a test
 # folder with a CMakeLists.txt is not listed.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Largest files and functions of perch's C++ sources (issue 13's figures).
 
     tools/code_size.py [--top N] [--all] [--rev REV] [PATH ...]

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # How many of each concept issue 13 wants one of, in the tracked sources
 # (tests excluded): YAML parsers and reader classes, error types and
 # value-or-error templates, and aliases onto them. Run from the repository root.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Whether two campaign output folders (perch-hil campaign --out) hold the
 # same results: runs.csv, every run's CSV, and summary.json without its wall
 # time and real-time factor. Exit 0 when identical, 1 (with the differences) otherwise.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // --version for every perch-* program, from one place (cmake/PerchVersion.cmake
 // adds this file to each of them).
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::geometry: the camera model (plumb-bob projection, field of view),
 # camera and body poses, the pad measurement a LANDING_TARGET is built from,
 # the visibility of a pad's tags, and AprilTag bitmaps. Used by the companion

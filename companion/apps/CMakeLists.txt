@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch-companion (detect, run, mission) and perch-pad (check, render), with the pad
 # tools they share in a small library so that tests can call them.
 find_package(nlohmann_json REQUIRED)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::companion_camera: frame sources and the capture thread. The HIL
 # frame channel (unix:PATH) is in the library; the sources that need
 # OpenCV's image and video I/O (V4L2 device, video file, image folder) are

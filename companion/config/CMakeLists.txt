@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::companion_config: camera calibration, pad layout and camera mount
 # files, parsed into validated values (errors name file, line and key).
 find_package(OpenCV REQUIRED COMPONENTS core)

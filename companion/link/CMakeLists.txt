@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::companion_link: LANDING_TARGET builder, TIMESYNC estimator,
 # heartbeat, the pure MAVLink link core, and the libserial port adapter.
 find_package(PkgConfig REQUIRED)

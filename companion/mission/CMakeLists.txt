@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Mission: the sensor-deployment state machine (pure core), its YAML loader,
 # log/summary writers and position registration math.
 find_package(Eigen3 REQUIRED NO_MODULE)

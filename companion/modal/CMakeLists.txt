@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Modal identification by Frequency Domain Decomposition (issue 7): library perch_modal and
 # the program perch-modal, with its plotting script copied next to the program.
 find_package(Eigen3 REQUIRED NO_MODULE)

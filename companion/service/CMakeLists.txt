@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::companion_service: the whole companion of one vehicle as one pure
 # core (MissionCompanion), shared by perch-companion and the HIL lockstep.
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::util: errors as values (header-only, no dependencies) and the one
 # YAML reader every loader uses (perch::util_yaml, on yaml-cpp). Host-side
 # only: the firmware never links it.

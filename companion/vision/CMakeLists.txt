@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::companion_vision: AprilTag detection (libapriltag), region tracking,
 # multi-tag pad pose (OpenCV PnP) and the pure per-frame pipeline.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d video)

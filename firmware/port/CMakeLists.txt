@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Bare-metal Cortex-M test images and their ctest tests (cross builds only).
 #   perch-fw-replay-image: replays tools/fixtures/flight_3s.jsonl (compiled in
 #     as replay_fixture.inc) and prints the estimates over semihosting;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Fails when the linked image contains heap or exception machinery.
 cmake_policy(SET CMP0007 NEW)
 execute_process(COMMAND ${NM} -C ${IMAGE} OUTPUT_VARIABLE syms RESULT_VARIABLE rc)

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Compares two perch-replay outputs line by line: same keys, booleans and
 strings equal, numbers within abs 1e-4 + rel 1e-4 (target vs host floats).
 Prints the largest difference; exit 1 on the first mismatch."""

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Deliberately allocates: the symbol check must fail on this image (its test
 // expects the failure), which shows the check can catch a heap.
 #include <cstdlib>

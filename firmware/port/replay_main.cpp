@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Cortex-M test image: replays the committed fixture through the library
 // (the same replay driver as perch-replay) and prints one JSON line per tick
 // over semihosting, for comparison with the host's output.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs a test image under qemu-system-arm (semihosting output to a file) and compares
 # its output with the host's expected output within float tolerance.
 execute_process(

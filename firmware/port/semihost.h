@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /* ARM semihosting (BKPT 0xAB on M-profile), as qemu -semihosting serves it. */
 #pragma once
 

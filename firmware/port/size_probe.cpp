@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The smallest image that uses the whole library (parameters, estimator,
 // controller), for the flash/RAM size report: its text/data/bss are the
 // library's footprint plus startup and the few libm/libgcc routines it needs.

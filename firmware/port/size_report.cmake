@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Size report of the library on this target: the size probe image (library +
 # startup + the libm/libgcc routines it calls) and the archive itself.
 # Targets: flash (text + data) <= 24 KiB, RAM (data + bss) <= 8 KiB.

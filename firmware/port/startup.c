@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /* Reset and fault handling for the bare-metal test images. The vector table's
    first word is the initial stack pointer, the second the reset handler. */
 #include <stdint.h>

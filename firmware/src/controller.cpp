@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/fw/controller.hpp"
 
 #include "perch/fw/time_us.hpp"

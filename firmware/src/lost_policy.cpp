@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/fw/lost_policy.hpp"
 
 #include "perch/fw/time_us.hpp"

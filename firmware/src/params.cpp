@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The parameter table and its validating setter.
 #include "perch/fw/params.hpp"
 

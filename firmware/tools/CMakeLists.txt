@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Host tools around the firmware library: perch-replay and the generators of
 # the README parameter reference and of the Cortex-M replay fixture.
 find_package(nlohmann_json REQUIRED)

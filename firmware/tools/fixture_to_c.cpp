@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-fw-fixture-to-c: turns a perch-replay input file into a C++ array of
 // replay::FlatRecord for the Cortex-M test image (firmware/port).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-fw-params-md: writes the parameter reference of firmware/README.md
 // from the parameter table (the README section between the PARAMS markers
 // must equal this output; a unit test checks it).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-replay: replays JSON lines (navigation ticks and LANDING_TARGET
 // observations) through the firmware library and prints one JSON line per
 // tick. See firmware/README.md for the formats.

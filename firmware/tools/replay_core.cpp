@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "replay_core.hpp"
 
 namespace perch::fw::replay {

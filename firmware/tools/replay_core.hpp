@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The replay driver shared by perch-replay (host) and the Cortex-M test image
 // (firmware/port): it groups a stream of navigation ticks and target
 // observations into PrecLand steps and formats one output line per tick.

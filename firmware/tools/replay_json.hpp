@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // JSON-lines input of perch-replay (host only, nlohmann-json):
 //   {"type":"nav","t_us":N,"q":[w,x,y,z],"vel_ned_mps":[3],"pos_ned_m":[3]
 //    [,"gyro_radps":[3]]}

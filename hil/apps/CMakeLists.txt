@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # hil/apps: the closed-loop libraries (simulated vehicle + flight controller
 # + firmware library host) and the perch-hil programs.
 find_package(Threads REQUIRED)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::fc — the simulated flight controller's pure core (time injected,
 # sensor values and commands in, motor outputs and messages out).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::hil_mission — sensor-deployment missions in the HIL: the mission
 # world (vehicles, flight controllers, structure, pads, top tags), the
 # lockstep runner around the companion's MissionCompanion core, reports, and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::hil_realtime — the real-time HIL over a pseudo-terminal: the
 # simulated flight controller on the pty master, the real perch-companion as
 # a child process, frames over the UNIX-socket frame channel.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::render: what a camera sees of AprilTag pads on a textured ground
 # (tests and the HIL harness both use it).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs)

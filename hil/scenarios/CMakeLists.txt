@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Scenario files (YAML) and their validating loader, perch::hil_scenario.
 find_package(yaml-cpp REQUIRED)
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # perch::sim — the pure, deterministic vehicle simulation (no clocks, no I/O).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Beam + accelerometer/wireless-node simulation (issue 7) and the program perch-hil-beam.
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Generates perch's C++17 MAVLink codec from the XML message definitions.
 
     mavgen.py --out DIR FILE.xml [FILE.xml ...]

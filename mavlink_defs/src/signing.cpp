@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/mavlink/signing.hpp"
 
 #include "perch/mavlink/sha256.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Host-only tools of mavlink_defs: JSON conversion and perch-mav.
 find_package(nlohmann_json REQUIRED)
 

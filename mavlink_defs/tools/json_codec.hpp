@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // JSON form of MAVLink frames, driven by the generated field tables
 // (perch/mavlink/reflection.hpp). Host only (nlohmann-json).

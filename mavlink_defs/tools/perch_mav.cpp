@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-mav: MAVLink frames to JSON lines and back, like pymavlink's
 // mavlogdump, with MAVLink 2 signing.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Opens a serial device for raw reading (termios): 8N1, no flow control, no
 // line discipline, reads return as soon as one byte is available.

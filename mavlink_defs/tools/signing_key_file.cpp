@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "signing_key_file.hpp"
 
 #include <fcntl.h>

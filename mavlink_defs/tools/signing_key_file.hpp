@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // MAVLink signing key files and the wall clock for signing, on a host
 // (Linux). The signing itself is in perch/mavlink/signing.hpp.

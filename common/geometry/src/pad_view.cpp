@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/geometry/pad_view.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Command-line options "--key value" and "--flag", with errors naming the
 // option. Small on purpose: the programs have a handful of options each.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The sub-commands of perch-companion and what they share.
 #pragma once
 

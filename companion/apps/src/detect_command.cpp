@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-companion detect: one JSON object per frame on stdout.
 #include <filesystem>
 #include <iostream>

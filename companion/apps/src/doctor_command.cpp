@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-companion doctor: on the vehicle, before a flight, checks each thing
 // a precision landing needs and prints one PASS/FAIL/SKIP line per check
 // (SKIP: a check that cannot run because one it needs failed). Exit 0 when

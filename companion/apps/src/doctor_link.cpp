@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-companion doctor, the link checks: the serial device opens; the
 // flight controller's HEARTBEAT arrives with --system-id; TIMESYNC
 // converges; ATTITUDE arrives at >= --min-attitude-hz; fc signing; stock

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What the checks of `perch-companion doctor` share (doctor_command.cpp):
 // the PASS/FAIL/SKIP report, the options, and the serial-link / flight
 // controller checks (doctor_link.cpp).

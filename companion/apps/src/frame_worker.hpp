@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-companion run's detection thread: one frame at a time through the
 // Pipeline, off the serial loop's thread, so that the loop keeps its own
 // timing while a detection runs (10-30 ms on a Raspberry Pi class CPU).

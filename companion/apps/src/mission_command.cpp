@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-companion mission: one vehicle's share of a sensor-deployment
 // mission, live. The adapter around MissionCompanion: a capture thread, the
 // serial port, stdin/stdout for the events of other vehicles, signals and

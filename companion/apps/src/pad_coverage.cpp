@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/companion/pad_coverage.hpp"
 
 #include "perch/companion/camera_geometry.hpp"

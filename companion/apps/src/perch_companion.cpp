@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-companion: the onboard service.
 //
 //   perch-companion detect --calib C --pad P (--images DIR | --video F | --camera DEV)

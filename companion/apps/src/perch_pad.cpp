@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-pad: check a pad's coverage for a camera, or render it for printing.
 //
 //   perch-pad check  [--pad P] [--calib C] [--mount M] [--max-height-m 12] [--min-tag-px 12]

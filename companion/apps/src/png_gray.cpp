@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/companion/png_gray.hpp"
 
 #include <zlib.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-companion run: the live service. One loop owns the link: serial
 // bytes in, heartbeat/TIMESYNC/held LANDING_TARGETs out, waking for the next
 // release; the newest frame -> pose runs on a worker thread (frame_worker.hpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The serial line to the flight controller as the services use it: opened
 // once (a failure there is the caller's error to report), then reopened
 // every second after a read or write error, so a cable glitch or a restarted

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The service configuration, /etc/perch/companion.yaml: what the systemd
 // units (packaging/systemd/) and `perch-companion doctor` need to know
 // about the vehicle, in one file. `perch-companion run|mission|doctor

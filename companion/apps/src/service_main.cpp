@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `perch-companion run|mission --config FILE`: the service wrapper around the
 // command (service_runtime.hpp says what it adds).
 #include <chrono>

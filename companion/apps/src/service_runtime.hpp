@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What `perch-companion run|mission --config FILE` adds around the command
 // when it runs as a systemd service (packaging/systemd/):
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // --signing-key FILE and --accept-unsigned LIST, shared by run, mission and
 // doctor: the key file read with the one loader (mavlink_defs/tools,
 // signing_key_file.hpp), the unsigned policy, and the signing clock started

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What `run` and `mission` share for a stock ArduPilot flight controller, and
 // `perch-companion ardupilot-params`: the parameter file of what perch needs.
 #include <algorithm>

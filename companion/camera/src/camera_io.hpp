@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The entry point of the camera I/O module (perch_camera_io.so,
 // camera_io_module.cpp), loaded by open_source() with dlopen on first use.
 // The module and the library that loads it are built together from one

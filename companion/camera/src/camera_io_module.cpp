@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The frame sources that need OpenCV's image and video I/O: a V4L2 device
 // and a video file (videoio), a folder of images (imgcodecs). They are built
 // as a loadable module, perch_camera_io.so, which open_source() loads only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/companion/camera_geometry.hpp"
 
 #include "perch/geometry/camera_pose.hpp"

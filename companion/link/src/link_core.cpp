@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/companion/link_core.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/companion/serial_port.hpp"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-mission check FILE...: validate mission files and print the plan.
 //
 // Exit status: 0 when every file is valid, 1 when any has errors (printed as

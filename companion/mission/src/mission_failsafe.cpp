@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The mission's failsafes: the global checks run before every state
 // (battery reserve, heartbeat, foreign mode change, operator abort, lost
 // position) and the states they lead to: LINK_LOST (hold), RETURN_HOME (RTL)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The states at a location: approach, yaw alignment, precision landing and
 // its retries, registration fly-over, dwell on the pad (see mission.hpp).
 #include <cmath>

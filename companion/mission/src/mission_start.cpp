@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The states before the first location: PREFLIGHT (the checks of
 // failing_preflight_checks, or take over a vehicle already flying after a
 // companion restart), ARMING (GUIDED, then arm, each acknowledged or

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/mission/mission_yaml.hpp"
 
 #include <algorithm>

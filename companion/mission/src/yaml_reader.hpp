@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: the project's one YAML reader (companion/util), under the names
 // the mission loader has always used.
 #pragma once

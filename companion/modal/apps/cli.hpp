@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared command-line helpers of perch-modal and its `plan` sub-command.
 #pragma once
 

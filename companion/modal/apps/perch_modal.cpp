@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-modal: modal identification (FDD) of the beam from relocated-sensor setups.
 // See companion/modal/README.md.
 #include <unistd.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-modal plan: choose the sensor layout (planner.hpp), print it and write it as JSON.
 #include <cstdio>
 #include <fstream>

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Plots of a perch-modal report, like Fig. 17 of Zhou, Lynch & Zekkos (doi:10.1002/stc.2942).
 
 usage: perch-modal-plot.py --report DIR/modal.json --out DIR

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Opening perch-modal's input files: each kind has a size cap, checked
 // before anything is read (every input file has one: issue 16), and the
 // error names the file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/modal/mission_log.hpp"
 
 #include "input_file.hpp"

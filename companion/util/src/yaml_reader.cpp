@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/util/yaml_reader.hpp"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/companion/corner_refiner.hpp"
 
 #include <algorithm>

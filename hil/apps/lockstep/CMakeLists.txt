@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_library(perch_hil_lockstep STATIC
   src/closed_loop.cpp
   src/scenario_setup.cpp

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Figures of a perch-hil campaign directory (called by perch-hil-campaign).
 
   perch-hil-plots.py DIR

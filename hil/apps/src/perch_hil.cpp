@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-hil: git-style dispatcher. `perch-hil SUB ARGS...` executes
 // `perch-hil-SUB ARGS...` found next to this program; `perch-hil --help`
 // lists the subcommands present there.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-hil-campaign: Monte Carlo precision landings of a scenario in
 // lockstep (hil/README.md).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-hil-lockstep: one precision landing of a scenario with a live status
 // line, in simulated time (lockstep) paced to the wall clock unless --fast.
 //

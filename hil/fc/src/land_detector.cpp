@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/fc/land_detector.hpp"
 
 #include "perch/fc/control_math.hpp"

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Figures of a perch-hil mission campaign (python3-matplotlib).
 
 usage: perch-hil-mission-plots.py OUT_DIR

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/hil/mission_report.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/hil/mission_world.hpp"
 
 #include "perch/hil/scenario_setup.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-hil-mission (`perch-hil mission`): sensor-deployment missions in the
 // HIL, in lockstep (default) with the companion's own core in-process, or in
 // real time over a pty with the real perch-companion (--realtime).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // World file (YAML) -> WorldConfig. Keys are checked like the scenario and
 // mission files: unknown keys, missing keys, wrong types and bad values are
 // all reported, with the line they are on.

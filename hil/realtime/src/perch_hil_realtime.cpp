@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-hil-land: one precision landing in real time over a pty, with the
 // real perch-companion as a child process (README.md).
 #include <signal.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/hil/stock_ardupilot_setup.hpp"
 
 #include "perch/companion/latency_hold.hpp"

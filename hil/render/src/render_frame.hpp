@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What the renderer's passes share (renderer.cpp: geometry and imaging
 // chain; render_shading.cpp: the shading passes): the surfaces in the
 // camera frame, the ray-plane hits, the tag textures, the ground's value

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Motion blur and rolling shutter by sub-frame poses.
 //
 // The frame is rendered once, at the reference pose (world_from_camera,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The renderer's shading passes (Renderer::render, renderer.cpp): the pixel
 // centres, then the supersampled edges.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/render/tag_bitmap.hpp"
 
 #include "perch/companion/pad.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // YAML -> Scenario with validation, through the one YAML reader
 // (perch/util/yaml_reader.hpp): the file's size, nesting and duplicate keys
 // are checked before any value is read; every mapping's keys are checked

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-hil-beam: simulates the relocated-sensor beam experiment and writes one CSV record per
 // setup, truth.json (simulation ground truth) and registered_positions.json.
 // Run through the dispatcher as `perch-hil beam ARGS`. See hil/structure/README.md.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/structure/beam_sim.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/structure/modal_oscillator.hpp"
 
 #include <unsupported/Eigen/MatrixFunctions>

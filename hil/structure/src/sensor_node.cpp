@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "perch/structure/sensor_node.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Companion and renderer benchmarks (Google Benchmark) and the pose
 # accuracy campaign. Run from the source dir:
 #   build/bin/bench_companion_vision

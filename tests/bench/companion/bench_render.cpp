@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Renderer speed for the HIL (target >= 30 frames/s at 640x480, one core).
 //   build/bin/bench_render
 #include <benchmark/benchmark.h>

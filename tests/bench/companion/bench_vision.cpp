@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Per-frame cost of the companion's vision path on rendered descents, next
 // to bare libapriltag at its default settings on the same frames.
 //

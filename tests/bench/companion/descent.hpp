@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A rendered descent over the default pad: the vehicle drifts and tilts
 // smoothly from 12 m to 0.3 m camera height, as during a precision landing,
 // so successive frames are related and region tracking can work.

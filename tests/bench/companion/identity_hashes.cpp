@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Before/after identity of the renderer and the pose solver (issue 13: a
 // refactoring must not move a pixel or a bit of a pose). Prints one line
 // per rendered frame (FNV-1a 64 of its pixels) and one per pose solve (every

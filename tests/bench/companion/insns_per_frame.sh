@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Instructions per frame of the vision path (detect + pose + LANDING_TARGET
 # encode, region tracking, 640x480, the 60-frame rendered descent), by
 # difference of vision_insns 60 and vision_insns 0:

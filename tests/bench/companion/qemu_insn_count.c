@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /* Guest instruction count for qemu-user (TCG plugin, QEMU 7.2 plugin API
  * version 1). Debian 12's qemu-user is built with plugin support but ships
  * neither the contrib plugins nor qemu-plugin.h, so the few declarations

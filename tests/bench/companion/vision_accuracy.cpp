@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Pose accuracy campaign on rendered frames of known pose (the issue's
 // "Must show"), printed as an error-vs-distance table.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Landing-point accuracy through a camera imaging chain (issue 14): the
 // error-vs-distance table per imaging profile (imaging_chain.hpp), and per
 // profile the 22.4 cm tag's detection at 12 m, the share of frames with a

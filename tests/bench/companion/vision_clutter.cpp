@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // False tags over clutter frames (issue 14): no pad in view, only textured
 // ground, tags of other families, foreign tag36h11 ids and painted shapes
 // (clutter.hpp), through the clean, webcam and harsh imaging chains in

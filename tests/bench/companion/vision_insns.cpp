@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Instructions per frame of the vision path, by difference: renders the
 // 60-frame descent of bench_companion_vision (descent.hpp), then runs
 // detect + pose + LANDING_TARGET encode, as perch-companion run does, on the

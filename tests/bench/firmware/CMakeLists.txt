@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks of the firmware library (not tests; run by hand, see firmware/README.md).
 find_package(benchmark REQUIRED)
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Google Benchmark of a PrecLand tick: without an observation, and the worst
 // case (observation fused at the oldest slot of a full history).
 //   build/bin/firmware_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Instruction counts per tick under callgrind. Runs N ticks of one kind
 // inside a non-inlined function, so callgrind can count just that function:
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The benchmark scenario shared by the Google Benchmark program and the
 // callgrind driver: a vehicle hovering 5 m above the pad, PrecLand fed at
 // 400 Hz until its 100-slot history is full and the filter is tracking.

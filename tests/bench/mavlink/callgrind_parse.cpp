@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Parses a clean mixed stream once, for instruction counting under
 // callgrind: with feed() by default, one push() per byte with --push. Only
 // parse_stream() is measured (--toggle-collect), so building the stream does

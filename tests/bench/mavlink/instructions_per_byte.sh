@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Callgrind instructions per parsed byte of a clean mixed stream (target
 # <= 30), with feed() and with one push() per byte.
 # Usage: tests/bench/mavlink/instructions_per_byte.sh [BUILD_DIR]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Google Benchmark: parser throughput on a clean mixed stream, and the cost
 // of encoding and decoding a LANDING_TARGET. Run:
 //   build/bin/mavlink_bench --benchmark_repetitions=5

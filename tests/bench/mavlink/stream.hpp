@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A clean stream of mixed MAVLink v2 frames (every message type in turn,
 // random field values), shared by the benchmark and the callgrind program.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Runtime of the modal analysis on 10-minute records (issue 7). Run:
 #   build/bin/perch_modal_bench
 find_package(benchmark REQUIRED)

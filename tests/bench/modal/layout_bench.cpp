@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Adaptive layout vs fixed layouts on the harder structures (issue 18), over many seeds.
 //
 //   build/bin/perch_layout_bench [--seeds N] [--first-seed S] [--structure ss|two-span|both]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Benchmarks of the FDD pipeline on a 10-minute, two-channel, 100 Hz record (60000 x 2), as
 // the paper's nodes record it, and of the simulation that produces it. Each case repeats 7
 // times and reports mean, median, stddev and max.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Nominal vs registered vs true positions over many simulated missions (issue 7).
 #
 #   sh tests/bench/modal/registration_campaign.sh [BUILD_DIR] [SEEDS] [SETUPS] [FIRST_SEED]

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Plots the CSVs of perch-hil-step-responses: plot_steps.py DIR -> DIR/*.png"""
 import csv
 import os

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every field of each scenario loaded (doubles in hex, so that a bit
 // moves the line), or every error, one file after another: the before/after
 // identity check of a change to the scenario loader (issue 13).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Step responses of the flight-controller core on both presets, written as
 // CSV for the plots in hil/fc/README.md (run by hand; see the README).
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets for the formats that are not companion YAML loaders
 # (fuzz preset, clang): the HIL world and scenario files, perch-modal's CSV
 # and JSON inputs, perch-replay's JSON lines and the HIL frame channel

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer targets for the input formats that are not YAML loaders of the
 // companion (one binary per format, chosen by PERCH_FUZZ_FORMAT at compile
 // time):

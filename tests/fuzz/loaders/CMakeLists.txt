@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets for the loaders (fuzz preset, clang): calibration (both
 # dialects), pad, mount, mission/fleet, the mission log read back for a
 # resume, and the image folder reader. The loaders' sources are compiled into

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for the image folder reader (companion/camera's I/O
 // module on a folder): the input is written as one image file of a
 // folder, with the extension chosen by its first byte, and grabbed. Any

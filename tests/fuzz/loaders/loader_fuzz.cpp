@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer targets for the loaders of every input file (one binary per
 // loader, chosen by PERCH_FUZZ_LOADER at compile time). Each must return an
 // error or a value for any bytes: no crash, no sanitizer report, no

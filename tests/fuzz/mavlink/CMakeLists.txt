@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets for the MAVLink parser (signed and unsigned) and for
 # perch-mav's JSON codec (fuzz preset, clang). The sources are compiled into
 # the targets so that they carry the coverage and sanitizer instrumentation.

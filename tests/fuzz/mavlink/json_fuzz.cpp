@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for the JSON codec of perch-mav (tools/json_codec.hpp).
 // The input is used twice:
 //   * as one `perch-mav encode` line: parse_encode_line must return an

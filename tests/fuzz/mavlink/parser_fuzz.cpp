@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for the MAVLink parser, unsigned and signed. Feeds
 // arbitrary bytes one at a time and checks, for every frame the parser
 // delivers:

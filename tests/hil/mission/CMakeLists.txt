@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(nlohmann_json 3 REQUIRED)
 if(TARGET perch::hil_mission)
   perch_add_gtest(perch_hil_mission_tests

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Kill anywhere: fly a lockstep HIL mission, SIGKILL the whole process at a
 # random instant, start it again with --resume, and so on until a process
 # finishes by itself; then check the union of the vehicle's mission log:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // HIL missions in lockstep: the real MissionCompanion (vision pipeline with
 // libapriltag on rendered frames, link core, mission state machine) flies the
 // simulated vehicle and flight controller through the real MAVLink codec.

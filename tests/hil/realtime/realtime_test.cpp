@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The real-time HIL over a pty: the byte-fault relay core, then real landings
 // with perch-hil-land and the real perch-companion as separate processes
 // (a real pty, the real frame socket, rendered frames, libapriltag).

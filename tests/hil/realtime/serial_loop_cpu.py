@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """CPU of `perch-companion run`'s serial loop, without vision.
 
 A pty stands in for the flight controller's UART and a UNIX socket for the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The firmware's acquisition search hosted by the simulated flight
 // controller (label hil, lockstep, synthetic camera): LAND starts with the pad
 // out of view and the search finds it; a pad beyond the search's reach ends

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-hil campaign --shard I/N and campaign merge (label hil): four shards
 // of a six-run campaign, merged in shuffled order, give the unsharded
 // campaign's runs.csv, per-run logs, summary and table byte for byte; the

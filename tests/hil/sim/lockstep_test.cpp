@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Lockstep precision landings (label hil): the simulated vehicle and flight
 // controller hosting the firmware library, LANDING_TARGETs through the real
 // encoder and parser, a few runs per case.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Camera faults in a rendered lockstep landing (label hil): every frame is
 // rendered by perch::render and processed by the companion's pipeline
 // (libapriltag + multi-tag PnP), so these cases exercise the real detector.

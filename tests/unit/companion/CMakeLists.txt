@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 perch_add_gtest(companion_config_test SOURCES config_test.cpp LIBS perch::companion_config)
 find_package(OpenCV REQUIRED COMPONENTS imgcodecs)
 perch_add_gtest(companion_vision_test SOURCES vision_test.cpp

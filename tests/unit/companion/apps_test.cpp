@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-pad's coverage and print, and perch-companion detect end to end on
 // rendered images (the real programs, run as processes).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Camera sources and the capture thread with real files and a real socket.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Clutter frames with no pad in them, for the false-tag checks (issue 14):
 // textured ground from hil/render with tags of other families (tag25h9,
 // tag16h5, drawn from libapriltag's bit patterns) and foreign tag36h11 ids

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Calibration dialects, size policy, pad and mount validation.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Corner accuracy of small tags on rendered frames of known pose: the
 // outward bias of libapriltag's corners and the bitmap alignment that
 // removes it (perch/companion/corner_refiner.hpp).

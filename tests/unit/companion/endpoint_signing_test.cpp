@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The companion Endpoint's signing option: two real endpoints (the real
 // parser, encoder and SHA-256), bytes between them, no mock.
 #include <gtest/gtest.h>

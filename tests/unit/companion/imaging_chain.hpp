@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A small camera imaging chain applied to hil/render frames, for the vision
 // tests and benchmarks (independent of the renderer's own chain, so the
 // detector is not measured only on the blur model its refiner fits).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // LANDING_TARGET, TIMESYNC, heartbeat and the serial adapter, with the real
 // codec, a real pty and (when built) the real perch-mav.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Rendered views of the default pad with known pose, shared by the vision
 // tests and the benchmarks: the camera's optical axis is aimed near the
 // centre of the tag best sized for the height (as during a descent), with a

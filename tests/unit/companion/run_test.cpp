@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-companion run end to end: a real pty as the serial line, the HIL
 // frame channel as the camera, a scripted flight controller sending
 // HEARTBEAT and answering TIMESYNC. Checks heartbeat, synced LANDING_TARGET

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Stock ArduCopter from the companion's side: the latency hold
 // (latency_hold.hpp) that makes arrival − capture constant for an autopilot
 // that fuses on arrival, LinkCore choosing it by autopilot profile, and the

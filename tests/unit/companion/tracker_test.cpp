@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The region tracker's search schedule (pure) and the pipeline's search
 // budget on rendered frames: a far pad is still found after a long loss,
 // a pad that leaves the tracked region is found in the same frame, and a

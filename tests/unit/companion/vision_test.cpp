@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The vision pipeline on rendered frames of known pose (real libapriltag,
 // real OpenCV), and the detector's id policy.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 perch_add_gtest(firmware_unit_tests
   SOURCES
     test_axis_filter.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-fw-make-fixture: writes the committed replay fixture
 // (firmware/tools/fixtures/flight_3s.jsonl) from a synthetic flight, with one
 // observation of each kind the estimator must handle: a missing capture time,

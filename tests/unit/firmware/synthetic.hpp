@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Synthetic flights with known truth for the estimator and controller tests.
 //
 // The vehicle flies a Lissajous pattern (up to 2 m/s and about 25 degrees of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Acquisition: the expanding square alone, and PrecLand flying a point-mass
 // multirotor that starts LAND with the pad out of its camera's view (found
 // during the search, each fallback on a timeout, lost after the search, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The per-axis Kalman filter: exact composition of the prediction (what makes
 // constant-time re-propagation valid) and the Joseph-form update.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Closed loop: PrecLand steering a point-mass multirotor onto a pad from a
 // 3 m offset at 8 m. The vehicle's velocity loop is first order (0.3 s) with
 // the acceleration feed-forward, its attitude the one its acceleration needs,

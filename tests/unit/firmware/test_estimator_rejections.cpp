@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The estimator's bookkeeping: every rejection reason, initialisation,
 // timeout, lag fallback, and equality of the constant-time late fusion with a
 // textbook tick-by-tick re-propagation through a buffer of states.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The estimator against synthetic flights with known truth (synthetic.hpp):
 // latency compensation, consistency, outliers and a moved target.
 #include <gtest/gtest.h>

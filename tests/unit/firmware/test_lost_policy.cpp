@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The target-lost policy through all its states, alone (injected time) and
 // hosted in PrecLand on a synthetic flight with a 3 s blackout.
 #include <gtest/gtest.h>

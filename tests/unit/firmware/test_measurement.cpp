@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Measurement model: rotation with the capture-time attitude, lever arm,
 // noise terms, pad yaw; and the per-axis NIS gate.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-replay end to end: the committed fixture against its committed
 // expected output (the change indication: any numerical change of the
 // library shows up here and in review), the estimator variants, and error

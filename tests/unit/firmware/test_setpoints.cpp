@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // PID limits, anti-windup and derivative filter; descent cone schedule; yaw.
 #include <gtest/gtest.h>
 

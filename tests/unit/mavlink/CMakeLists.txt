@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 perch_add_gtest(mavlink_codec_test
   SOURCES crc_test.cpp roundtrip_test.cpp reference_frames_test.cpp parser_test.cpp
           sha256_test.cpp signed_frames_test.cpp

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Checks that the byte arrays committed in the C++ tests are exactly what
 the derivation scripts (derive_reference_frames.py, derive_signed_frames.py)
 compute from the MAVLink specification, so that the tests cannot drift

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Checksum and CRC_EXTRA against published values.
 #include <gtest/gtest.h>
 

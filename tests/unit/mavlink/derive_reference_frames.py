@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Derives the reference frames of reference_frames_test.cpp from the
 MAVLink specification alone, independently of perch's generator and runtime.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Derives the signed frames of signed_frames_test.cpp from the MAVLink
 signing specification alone, independently of perch's C++ (hashlib's
 SHA-256, the bitwise CRC and the payloads of derive_reference_frames.py).

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Runs the generator on every bad XML fixture and checks that it fails
 with "mavgen: error: <fixture>:<line>: <problem>", the line and problem
 being those the fixture's first-line comment expects:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Parser robustness: garbage, corruption, v1, signatures, unknown ids,
 // payloads of every length, and the counters of every outcome.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-mav, the real program: encode | dump round trips, byte-exact output,
 // error messages, counters, and reading from a real pseudo-terminal.
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Byte-exact frames derived from the MAVLink specification by hand: see
 // derive_reference_frames.py beside this file, which builds them with
 // struct.pack and a bitwise CRC-16/MCRF4XX, sharing no code with perch.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every message survives pack -> frame -> parse -> unpack, bit for bit.
 #include <gtest/gtest.h>
 

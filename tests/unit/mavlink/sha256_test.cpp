@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SHA-256 against the FIPS 180-4 example vectors (NIST's "SHA256.pdf",
 // "SHA2_Additional.pdf"), padding boundaries, and incremental updates split
 // at every point.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MAVLink 2 signing: frames derived from the specification independently
 // of perch (derive_signed_frames.py: hashlib SHA-256, bitwise CRC; the same
 // bytes come out of node-mavlink, see interop/node_mavlink_signed.cjs), the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Signed frames derived from the MAVLink signing specification by
 // derive_signed_frames.py (hashlib SHA-256, bitwise CRC-16/MCRF4XX, no perch

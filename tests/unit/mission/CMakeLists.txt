@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 perch_add_gtest(perch_mission_tests
   SOURCES
     test_command_tracker.cpp

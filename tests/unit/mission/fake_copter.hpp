@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A kinematic stand-in for an ArduCopter flight controller and the vision
 // pipeline, for driving the pure mission core in unit tests. It obeys the
 // mission's intents the way ArduCopter does (GUIDED position targets, takeoff,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared setup of the mission-core tests: a three-location mission, the fake
 // copter with its pads, and a fixture holding both.
 #pragma once

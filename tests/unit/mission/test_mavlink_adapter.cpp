@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The MAVLink adapter against a flight-controller endpoint built from the
 // real codec (perch::mavlink), over an in-memory byte pipe.
 #include <gtest/gtest.h>

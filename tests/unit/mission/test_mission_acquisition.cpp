@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission core: the acquisition gate for a flight controller whose own
 // precision landing acquires the target (stock ArduCopter: LANDING_TARGETs
 // no more than 0.5 s apart for 2 s, or LAND lands blind), and the FC's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission core: refused, unanswered and lost commands. Driven by the kinematic fake
 // flight controller on a fake clock (mission_flight.hpp; no sleeping).
 #include <gtest/gtest.h>

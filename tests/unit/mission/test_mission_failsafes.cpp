@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission core: global failsafes (battery, link, mode, operator, position) and no hang under random
 // faults. Driven by the kinematic fake flight controller on a fake clock (mission_flight.hpp; no
 // sleeping).

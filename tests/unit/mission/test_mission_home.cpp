@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission core, issue 6: ArduCopter re-homes where it arms. Take-off p7 is
 // measured from the arming point (a pad 3 m up), and RETURN_HOME ends at the
 // mission's home, not at the last pad, on every path that leads to it (end of

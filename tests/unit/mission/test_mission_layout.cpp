@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission core: the layout step (adaptive_layout). After each landed location's measurement the
 // mission waits in REPLAN for the next setup's order: stay, move to a location, or finish; the
 // order and what the step made of it reach the log before the mission acts. Fake clock.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission core: search, approach, alignment, descent and dwell at a location. Driven by the
 // kinematic fake flight controller on a fake clock (mission_flight.hpp; no sleeping).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission core: a companion restart, before or during the mission (a new
 // Mission on the same vehicle, started at the first unfinished location).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission core: the nominal sequence and the preflight checks. Driven by the kinematic fake
 // flight controller on a fake clock (mission_flight.hpp; no sleeping).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission and pad files: the committed HIL missions load, and every kind of
 // mistake is reported with file, line, key and problem.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Registration from synthetic scenes: a structure with tags, a landed UAV
 // with a top tag and a sensor below it, a camera above both. Poses seen by
 // the camera are computed from the truth, then perturbed.

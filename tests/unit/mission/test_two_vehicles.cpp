@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The paper's two-UAV experiment on the pure core: two missions, two fake
 // flight controllers, one world. Each vehicle's milestones are relayed to the
 // other as events ("uav1 landed L1"), and UAV 2 registers UAV 1 by hovering

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Unit tests of the beam simulation (hil/structure) and the FDD analysis (companion/modal).
 perch_add_gtest(perch_modal_tests
   SOURCES

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Choosing the next setup from the FDD so far (companion/modal adaptive.hpp).
 #include <gtest/gtest.h>
 

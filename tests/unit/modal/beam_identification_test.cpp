@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The "must show" on simulated ambient data (10 min at 100 Hz, 1 mg noise, 2 %
 // damping), through the real CSV writer and parser. Each experiment simulates two setups of
 // 600 s at 1 kHz and analyses them: well under a second in Release.

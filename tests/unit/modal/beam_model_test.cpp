@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Beam model and exact modal integration against closed-form results.
 #include <gtest/gtest.h>
 

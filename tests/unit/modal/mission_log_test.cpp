@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The mission-log reader of perch-modal and perch-hil-beam (companion/modal mission_log.hpp).
 #include <gtest/gtest.h>
 

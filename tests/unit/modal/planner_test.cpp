@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The sensor-layout planner (companion/modal planner.hpp) and the honest report of a stitch
 // whose sign cannot be told (analysis.hpp, TheoryComparison::determined).
 #include <gtest/gtest.h>

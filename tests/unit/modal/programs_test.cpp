@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-hil-beam and perch-modal end to end, as a user runs them (short records).
 #include <gtest/gtest.h>
 

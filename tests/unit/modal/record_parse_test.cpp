@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad records are refused with the file and line of the problem.
 #include <gtest/gtest.h>
 #include <unistd.h>

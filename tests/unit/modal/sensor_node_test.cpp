@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Sensor node model: ADC, range, noise, clock offset.
 #include <gtest/gtest.h>
 

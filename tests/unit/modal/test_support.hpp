@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Helpers shared by the modal tests: run the simulated experiment and hand its records to the
 // analysis through the real CSV writer and parser.
 #pragma once

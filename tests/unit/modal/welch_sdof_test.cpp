@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Independent check of the FDD: a single-degree-of-freedom oscillator under white noise has
 // the closed-form displacement PSD
 //   G_x(f) = G_u / ((w_n^2 - w^2)^2 + (2 zeta w_n w)^2),  w = 2 pi f,

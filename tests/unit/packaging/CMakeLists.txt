@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Packaging and service (issue 17): the service configuration, the sd_notify
 # and console-tee runtime, --version, doctor against broken and good set-ups
 # (a pty without a flight controller, and perch-hil-land's pty flight
@@ -20,3 +21,7 @@ if(NOT PERCH_SANITIZE)
                    ${PROJECT_VERSION})
   set_tests_properties(packaging_install PROPERTIES LABELS unit)
 endif()
+# Every tracked source file carries its licence line (cmake/add-spdx.sh;
+# skipped, status 77, outside a git checkout, e.g. in a source tarball).
+add_test(NAME packaging_spdx_lines COMMAND sh ${PERCH_SOURCE_DIR}/cmake/add-spdx.sh --check)
+set_tests_properties(packaging_spdx_lines PROPERTIES LABELS unit SKIP_RETURN_CODE 77)

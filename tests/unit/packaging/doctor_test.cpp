@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-companion doctor against real set-ups: the HIL's pty flight
 // controller and frame channel (perch-hil-land, with doctor started in the
 // companion's place) for a good one, and broken ones: no camera, a camera

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The service configuration (/etc/perch/companion.yaml), the sd_notify
 // protocol over a real AF_UNIX datagram socket, the console tee, --version,
 // and perch-companion run --config as systemd starts it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One camera model: the HIL's synthetic camera (geometry::pad_view on the
 // companion's calibration, mount and pad) and the rendered camera (the
 // renderer at the same pose, the companion's pipeline with real

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The imaging chain, term by term: motion blur as long as the camera's
 // projected motion during the exposure, rolling shutter as the readout's
 // shift, the tone curves as specified, shot noise growing with the signal,

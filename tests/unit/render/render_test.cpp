@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The renderer against libapriltag itself: bitmaps equal the library's, the
 // rendered pad is detected with corners where the geometry says, frames are
 // deterministic for a seed.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 if(TARGET perch::companion_service AND TARGET perch::render)
   perch_add_gtest(perch_companion_service_tests
     SOURCES test_mission_companion.cpp test_registration_flight.cpp test_companion_config.cpp

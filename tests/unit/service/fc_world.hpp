@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A flight controller and a world for driving MissionCompanion in unit tests
 // without mocking any companion part: the kinematic ArduCopter stand-in of
 // the mission tests (tests/unit/mission/fake_copter.hpp) behind a MAVLink

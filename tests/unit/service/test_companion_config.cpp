@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // load_mission_companion_config on the committed two-vehicle beam mission.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MissionCompanion flying a whole mission: real vision (renderer ->
 // libapriltag -> multi-tag PnP), real MAVLink bytes both ways, a kinematic
 // flight controller. Nothing of the companion is mocked.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch-companion mission end to end: a real pty as the serial line, the
 // HIL frame channel as the camera, a scripted flight controller that never
 // becomes ready, and pipes on stdin/stdout for the event channel. The

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // NavHistory: FC position and attitude at a capture time, from real bytes.
 #include <gtest/gtest.h>
 

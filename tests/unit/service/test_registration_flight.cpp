@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A vehicle flies over another one landed on pad L1 and registers its
 // sensor from its top tag and the structure pads in the same frames: real
 // renderer, real detector and pose solver, real MAVLink.

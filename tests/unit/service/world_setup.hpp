@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared setup of the service tests: the default camera at 320x240 (fast to
 // render, still 20 px across an 80 mm tag at 1.5 m), the default mount, the
 // beam pads of hil/missions, and a small one-vehicle mission on the ground.

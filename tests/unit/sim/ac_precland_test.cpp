@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Stock ArduCopter's precision landing (perch/fc/ac_precland.hpp) on a fake
 // clock: acquisition and loss timing, the PLND_LAG rule (arrival minus lag,
 // time_usec ignored), the camera and landing offsets, the two estimators,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `--fc ardupilot` in lockstep: the HIL flight controller lands with stock
 // ArduCopter's precision landing (perch/fc/ac_precland.hpp) and the
 // synthetic camera; a scenario's parameters go to the table that knows them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Closed-loop tests: the flight-controller core flying the simulated vehicle.
 #include <cmath>
 #include <cstdio>

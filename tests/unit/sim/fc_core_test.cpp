@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the flight-controller building blocks and command handling.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The flight controller's MAVLink endpoint, driven through the real encoder
 // and parser by a ground-station stand-in, in closed loop with the vehicle.
 #include "perch/fc/mavlink_endpoint.hpp"

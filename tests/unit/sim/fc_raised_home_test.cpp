@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RTL to a home above the ground: the vehicle armed on a structure (the beam
 // missions re-arm on a pad 3 m up, and the flight controller re-homes there,
 // as ArduCopter does). The navigation solution then drifts (GPS-grade: the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The touchdown evidence (perch/fc/touchdown.hpp) on hand-made ticks whose
 // numbers are the physics of the header: a_free = g (1 − T/T_hover).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The real-time HIL's clock helpers (perch/hil/clock.hpp) against the real
 // CLOCK_MONOTONIC and getrusage.
 #include <cstdint>

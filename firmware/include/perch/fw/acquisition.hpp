@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Acquisition: what the vehicle does when LAND starts and the pad has never
 // been seen (TargetState SEARCHING, no fusion since reset()).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One horizontal axis of the landing-target filter: a 2-state discrete Kalman
 // filter of the landing point relative to the vehicle.
 //

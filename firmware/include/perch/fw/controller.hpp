@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Setpoints for the flight controller's position controller, from the
 // estimate: horizontal PID (pid.hpp), descent schedule and yaw alignment
 // (descent.hpp), all governed by the target-lost policy (lost_policy.hpp).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Descent-rate schedule and yaw alignment.
 //
 // Cone: the vehicle descends only while its horizontal offset e (m) from the

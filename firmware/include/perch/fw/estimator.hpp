@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The landing-target estimator: two axis filters (north, east; see
 // axis_filter.hpp), a navigation history (nav_history.hpp) and the
 // measurement model (measurement.hpp), with gating and an outlier policy.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Target-lost policy: what the vehicle does when observations stop.
 //
 //   SEARCHING (never fused since reset(); acquisition.hpp flies the search)

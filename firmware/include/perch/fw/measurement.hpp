@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Measurement model: a LANDING_TARGET observation to a relative position of
 // the landing point in NED, with its noise.
 //

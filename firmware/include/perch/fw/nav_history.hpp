@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Ring buffer of the vehicle's inertial/navigation samples, one per filter
 // tick, so that an observation captured up to `capacity` ticks ago can be
 // fused with the attitude, velocity and displacement of its own capture time.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The firmware's parameters. The table is params_table.inc, one line per
 // tunable (id, name, unit, default, range, description), expanded here into
 // ParamId and in params.cpp into the ParamInfo array. It is the single source

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The firmware's parameter table, once (an X-macro list): each line is
 //   PERCH_FW_PARAM(id, name, unit, type, default, min, max, description)
 // and params.hpp expands it into ParamId, params.cpp into the ParamInfo table

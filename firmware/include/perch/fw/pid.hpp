@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Horizontal PID: offset of the landing point (m, NED north/east) to a
 // velocity setpoint (m/s) for the flight controller's velocity loop.
 //

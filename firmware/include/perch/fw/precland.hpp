@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // perch::fw::PrecLand — what a flight controller hosts: parameters,
 // estimator and setpoint controller behind one call per loop tick.
 //

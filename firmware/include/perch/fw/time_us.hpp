@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Microsecond time arithmetic. The flight controller's clock is uint64_t
 // microseconds; durations inside the library are short, so conversions go
 // through 32 bits: on a Cortex-M4F a 64-bit <-> float conversion is a soft

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Minimal fixed-size vector and quaternion types for the freestanding library.
 //
 // Single precision throughout (an STM32F4 has a single-precision FPU only).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // CRC-16/MCRF4XX, the MAVLink checksum: reflected polynomial 0x1021 (0x8408
 // bit-reversed), initial value 0xFFFF, no final XOR. Check value of the ASCII

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // MAVLink v2 frame encoder. Payload trailing zeros are truncated (keeping at
 // least one byte) as the v2 specification requires; compat flags are 0. The

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Field reflection: the shape of each message's payload, for tools that
 // convert payloads to and from text (perch-mav). The tables themselves are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The framing runtime: checksum, encoder, parser and signing. Included by the
 // generated perch/mavlink/messages.hpp; most code includes that instead.

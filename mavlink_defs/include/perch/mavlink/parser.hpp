@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Byte-at-a-time parser for MAVLink v1 and v2 frames.
 //

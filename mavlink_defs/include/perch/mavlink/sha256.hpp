@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // SHA-256 (FIPS 180-4), for MAVLink 2 message signing. Allocation-free and
 // exception-free, so the firmware side can use it: the whole state is the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // MAVLink 2 message signing (the MAVLink "Message Signing" specification),
 // shared by one endpoint's Encoder and Parser.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Wire-level constants and the little-endian field access used by the
 // generated pack/unpack functions. MAVLink payloads are little-endian; the

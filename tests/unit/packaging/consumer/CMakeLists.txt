@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # An integrator's project: finds the installed firmware library with
 # find_package(perch_fw) and links perch::firmware (cmake/check-install.sh).
 cmake_minimum_required(VERSION 3.16)

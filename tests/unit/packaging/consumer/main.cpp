@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Hosts the installed library as a flight controller would: sets a
 // parameter by name, refuses an unknown one, runs ticks without a target.
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The camera model shared by the companion and the simulator: a pinhole with
 // OpenCV's plumb-bob (and rational) distortion, no OpenCV needed.
 //

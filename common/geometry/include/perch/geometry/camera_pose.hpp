@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Poses of a vehicle and of the camera on it.
 //
 // world: local NED; body: FRD at the centre of gravity; camera: OpenCV

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A pad observation as LANDING_TARGET carries it, whoever measured it (the
 // companion's vision pipeline, the HIL's synthetic camera).
 #pragma once

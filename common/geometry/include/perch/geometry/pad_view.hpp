@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What a camera sees of a pad: which tags are whole in the image and large
 // enough to decode, and the pad's angular extent. The synthetic camera of the
 // HIL, the pad coverage table of perch-pad and the LANDING_TARGET size all

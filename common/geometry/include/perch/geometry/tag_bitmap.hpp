@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // AprilTag bitmaps generated from libapriltag's own family tables.
 //
 // A family lists, per id, a code of nbits bits and, per bit i, its module

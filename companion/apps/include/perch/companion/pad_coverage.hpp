@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Which tags of a pad the camera sees whole, and how large, at each height
 // (the paper's Eq. 1 and Fig. 6a): a level vehicle, yaw 0, its CG above the
 // landing point; the camera at the mount's lever arm, `h` above the pad.

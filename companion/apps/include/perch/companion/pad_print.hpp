@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A printable pad at true scale: the tags' black modules as quadrilaterals
 // in the pad frame, the landing cross at M, a legend and a 10 cm scale bar,
 // written as PNG (raster at a given dpi) or PDF (vector, exact at any

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // An 8-bit grayscale PNG writer (zlib only): perch-pad's PNG output, with
 // the print resolution in a pHYs chunk so that a printer or viewer knows
 // the true scale. Written here rather than through OpenCV's imgcodecs,

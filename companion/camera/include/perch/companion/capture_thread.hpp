@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A thread that grabs frames as fast as the source delivers them and keeps
 // only the newest, so processing never works through a stale queue.
 //

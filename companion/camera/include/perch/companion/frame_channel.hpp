@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The HIL frame channel: frames pushed to the companion over a UNIX stream
 // socket. The harness (producer) listens on the path; the companion
 // (`--camera unix:/path`) connects and reads frames.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Camera sources behind one interface.
 //
 //   spec                      source

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Pinhole camera calibration with OpenCV's plumb-bob distortion.
 //
 // Model (OpenCV convention, camera frame x right, y down, z out of the lens):

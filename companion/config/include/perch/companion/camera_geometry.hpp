@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The companion's configuration files as perch::geometry values: the
 // calibration as intrinsics, the mount as body_from_camera, the pad as tag
 // outlines (black and outer squares, pad frame).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The companion's names for perch::util's errors as values
 // (companion/util/include/perch/util/expected.hpp): one Expected<T> and one
 // Error{file, line, key, problem} for every host-side component, where

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Camera mount: how the camera sits on the vehicle.
 //
 // Frames: body FRD at the centre of gravity; camera OpenCV (x right, y down,

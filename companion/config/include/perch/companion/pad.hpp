@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Landing pad layout: a set of coplanar AprilTags of one family.
 //
 // Pad frame (DESIGN.md): origin at the landing point M, x and y in the pad

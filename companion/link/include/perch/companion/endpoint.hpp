@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The companion's one MAVLink endpoint (one per process).
 //
 // It owns the only parser of the bytes from the flight controller, the only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // LANDING_TARGET from a pad measurement (pure; no vision code: the vision
 // pipeline's result becomes a geometry::PadMeasurement in
 // perch/companion/pad_measurement.hpp, the HIL's synthetic camera makes one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Latency compensation for an autopilot that ignores LANDING_TARGET.time_usec
 // (stock ArduPilot), on the companion side (pure, time injected).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The companion's link logic, a handler of the process's one Endpoint
 // (pure, time injected).
 //

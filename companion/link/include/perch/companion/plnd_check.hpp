@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Stock ArduCopter's PLND_* parameters against what perch needs (pure, time
 // injected): the companion reads them from the flight controller
 // (PARAM_REQUEST_READ -> PARAM_VALUE) and names each wrong one with the

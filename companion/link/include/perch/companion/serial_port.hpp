@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Serial port adapter (libserial): 8N1, raw, no flow control. The only
 // place in the link that does I/O; errors are values so the service can
 // reopen the port instead of crashing.

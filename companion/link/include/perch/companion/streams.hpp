@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Asking the flight controller for the telemetry the companion uses, and
 // checking that it comes (pure, time injected).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Clock offset between the companion and the flight controller (pure).
 //
 // TIMESYNC exchange: the companion sends {tc1 = 0, ts1 = t1} (its time, ns);

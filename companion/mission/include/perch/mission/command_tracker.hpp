@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One outstanding flight-controller command, its COMMAND_ACK and its retries.
 //
 // A command is accepted by a matching COMMAND_ACK with MAV_RESULT_ACCEPTED, or

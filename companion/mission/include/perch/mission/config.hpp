@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission description: where to go, how fast, how long each state may last and
 // what to do when something fails. Loaded from YAML by load_mission_file()
 // (mission_yaml.hpp); every field has the unit in its name.

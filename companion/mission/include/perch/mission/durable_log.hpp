@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The mission log on disk, so that a companion killed at any instant loses
 // nothing it acted on and its restart flies exactly what is left.
 //

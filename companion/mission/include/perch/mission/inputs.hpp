@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What the mission core is told on each step. The caller (the companion
 // service, the HIL harness, a test) assembles it from MAVLink telemetry, the
 // vision pipeline and the operator; the core never reads a clock or a device.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Commands the mission core asks of the flight controller, as plain structs.
 //
 // Each intent names the ArduCopter-compatible MAVLink action it stands for, so

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The mission core's boundary to MAVLink: telemetry and COMMAND_ACKs in,
 // intents out. No I/O and no codec state of its own: it handles frames the
 // process's one parser decoded (companion/link Endpoint) and encodes with the

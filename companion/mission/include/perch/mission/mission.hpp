@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The sensor-deployment mission as a pure state machine (paper Fig. 5, plus
 // the preflight, failsafe and return states an operator needs).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission progress for people and programs.
 //
 //   JSON lines (one object per line; every field has its unit in its name):

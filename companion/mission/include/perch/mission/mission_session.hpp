@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One vehicle's mission wired to MAVLink and the log: what the companion
 // service (and the HIL's real-time mode) runs at its mission rate. Still no
 // I/O of its own: bytes, pad poses and time come in, bytes go out.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mission files (YAML) -> MissionConfig. Every key is checked: unknown keys,
 // missing required keys, wrong types and out-of-range values are reported
 // with file, line and dotted key, all of them at once. Pad files are resolved

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Search patterns and the moving setpoint ("carrot") that flies them.
 //
 // Patterns are horizontal polylines at one height (NED z = -height above home)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Position registration: where a landed UAV's sensor sits on the structure,
 // from one camera frame of a UAV flying over it.
 //

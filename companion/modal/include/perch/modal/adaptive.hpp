@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Choosing the next setup on the fly (issue 18): between two setups of a mission, the FDD of
 // the setups measured so far replaces the prior where it has data, and the planner
 // (planner.hpp) chooses the rest; the next setup is turned into one order per vehicle.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The whole identification for a set of setups: Welch CSD + SVD per setup, peak picking on the
 // mean first singular value of all setups (so every setup reports the same modes), per-setup
 // frequency (local peak within match_halfwidth of the common one), damping and shape, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Analytical modes of a simply supported Euler–Bernoulli beam, for comparison with the
 // identified ones (independent of the simulator in hil/structure):
 //   f_n = (n pi / L)^2 sqrt(EI / (rho A)) / (2 pi)  [Hz],   phi_n(x) = sin(n pi x / L),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Frequency Domain Decomposition (Brincker, Zhang & Andersen 2001).
 //
 // At each frequency line the CSD matrix is decomposed, G(f_m) = U_m S_m U_m^H (SVD; G is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Sensor positions per location from a mission's logs (issue 6 -> issue 7 hand-off).
 //
 // Accepted, by content (positions along the beam from support A, metres; location ids are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Sensor-layout planning: which pads the sensors occupy in each setup so that every target
 // mode can be identified and stitched, with the fewest relocations (the paper's future work).
 //

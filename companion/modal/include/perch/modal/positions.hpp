@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Sensor positions per location (format "perch-positions v1", written by perch-hil-beam and by
 // the mission's registration step):
 //   {"format": "perch-positions v1",

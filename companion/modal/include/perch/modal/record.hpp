@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Acceleration records of one measurement setup, read from the CSV format written by
 // hil/structure (perch-beam-record v1; see hil/structure/README.md):
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // JSON report of a modal analysis (format "perch-modal v1"): options, per-mode frequency,
 // damping, per-setup estimates, stitched shape, the Table-2-like comparison with theory and
 // the MAC, warnings, and (optionally) the singular-value spectra for the plots.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Errors as values for the modal-analysis library: perch::util's (one
 // Expected<T> and one Error for every host-side component; value() on an
 // error prints it and aborts). A Result<T> holds a value or an Error whose

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Stitching mode shapes measured in several setups into one global shape.
 //
 // Setup k measures phi_k (real, one entry per location it covers, arbitrary scale and sign).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cross-spectral density matrix by Welch's method.
 //
 // Channels x_i[n], n = 0..N-1, sampled at f_s. Segments of length L start every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The whole companion of one vehicle as one pure core: the MAVLink endpoint
 // (one parser, one encoder, one outbox) and the handlers of its frames (the
 // mission state machine's adapter and log, mission::MissionSession; the link

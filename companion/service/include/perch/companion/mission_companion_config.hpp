@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Everything one vehicle's companion needs to fly its part of a mission:
 // the vehicle's mission (from the fleet file), one pad layout per location,
 // the structure references and top tags used by registration, the camera,

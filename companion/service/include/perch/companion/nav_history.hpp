@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The flight controller's recent position and attitude, by FC time, so a
 // frame's pose can be put in NED with the vehicle state at its capture time
 // rather than the state when it is processed.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Registration of a landed vehicle's sensor over one hover: per frame, the
 // structure pads in view are detected and solved (multi-tag PnP, the same
 // solver as the landing pipeline) and combined with the top tag's pose by

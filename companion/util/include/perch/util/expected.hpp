@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Errors as values for every host-side loader and program (companion, hil,
 // tools): a result is either a value or an Error that names where and what
 // (file, line, key, problem). Header-only, no dependencies; the firmware

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The one YAML reader of perch: typed, located reads from a yaml-cpp tree
 // that record an Error (file, line, dotted key, problem) instead of
 // throwing, with one rule for every input file:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Vehicle attitude per frame, for solving recorded frames as in flight
 // (perch-companion detect --attitude): the attitude decides the planar
 // ambiguity of a far lone tag and gates bit-corrected tags.

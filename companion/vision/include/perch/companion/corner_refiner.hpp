@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Sub-pixel corners of small tags by aligning the tag's known bitmap to the
 // image (area-based, all edges of the tag at once).
 //

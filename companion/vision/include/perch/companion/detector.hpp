@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libapriltag behind a small value-typed interface.
 //
 // Corners are returned in OpenCV's pixel convention (pixel (0,0)'s centre at

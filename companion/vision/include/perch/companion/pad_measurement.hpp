@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The pipeline's result as the measurement LANDING_TARGET is built from
 // (companion/link's build_landing_target), so that the link needs no vision
 // code.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The companion's per-frame vision core: frame in, pad observation out.
 //
 // Pure: no clock reads, no threads, no I/O. The capture time comes with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Pad pose from the detected tags of one pad: one PnP over all their
 // corners and centres.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Where to look, and at what resolution, in the next frame.
 //
 // Small tags far away need the full resolution; near tags are fast to find

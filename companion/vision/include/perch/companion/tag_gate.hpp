@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Which bit-corrected detections may enter the pose (issue 14).
 //
 // Why. Blur flips bits of small tags (the 22.4 cm tag at 12 m spans ~2 px

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Stock ArduCopter's precision landing (AC_PrecLand with the MAVLink
 // back end, PLND_TYPE 1), rebuilt from its documented and observable

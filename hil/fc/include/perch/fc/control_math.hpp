@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Control building blocks in the form ArduPilot uses them.
 //

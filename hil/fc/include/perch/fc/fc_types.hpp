@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The flight controller's value types: command results, landed state,
 // parameters, the per-tick input, the precision-landing setpoint and the

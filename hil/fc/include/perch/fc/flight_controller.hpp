@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The simulated flight controller's core: an ArduCopter-like 400 Hz loop.
 //

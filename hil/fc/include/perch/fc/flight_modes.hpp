@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The flight modes of the simulated flight controller, one class each, each
 // with its sub-phase as a typed enum (ArduCopter's mode classes in spirit:

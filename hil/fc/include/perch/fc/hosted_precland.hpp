@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The precision landing a simulated flight controller flies, either perch's
 // firmware library (PrecLandHost) or stock ArduCopter's (AcPrecLand), behind

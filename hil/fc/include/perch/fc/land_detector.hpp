@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Land detector (ArduCopter land_detector.cpp form): the vehicle is landed
 // when, continuously for LAND_DETECTOR_TRIGGER_SEC, the collective is at its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The simulated flight controller's MAVLink endpoint: a pure core between
 // bytes and the FlightController, answering as ArduCopter does.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Motor mixer in the form of ArduCopter's AP_MotorsMatrix.
 //

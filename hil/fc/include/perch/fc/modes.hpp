@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Flight modes with ArduCopter's custom_mode numbers and the HEARTBEAT
 // base_mode flags ArduCopter reports.

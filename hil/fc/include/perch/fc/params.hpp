@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The parameters the flight controller exposes over MAVLink (PARAM_*), in
 // ArduCopter's names and units, and a store that joins several such tables

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Position control (ArduCopter AC_PosControl form), NED.
 //

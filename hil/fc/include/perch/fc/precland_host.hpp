@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Hosting the firmware precision-landing library (perch::fw) exactly as a
 // flight controller does (firmware/README.md, "Host API"): one step() per

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Touchdown evidence for LAND and RTL's final descent (ArduCopter's
 // land_complete_maybe, made to need ground contact).

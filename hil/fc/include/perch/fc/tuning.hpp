@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Tuned parameter sets for the two simulated airframes (perch::sim presets),
 // the way a pilot would leave them after ArduCopter's autotune. Values and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What travels between the flight controller and a companion in lockstep:
 // bytes with a delivery time, and rendered frames with their capture and

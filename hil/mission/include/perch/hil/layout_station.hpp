@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The base station of an adaptive mission (issue 18) in the HIL: it holds the sensors'
 // records, and between setups it chooses the next layout for the fleet.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What a mission campaign reports: per run the truth the HIL kept (JSON), per
 // vehicle and location over all runs the statistics of the Must-show table

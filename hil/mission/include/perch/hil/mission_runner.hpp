@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A sensor-deployment mission in lockstep: the mission world (every vehicle
 // and its flight controller at 400 Hz) and, per vehicle, the companion's own

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One simulated world with one or more vehicles, each a 6-DoF vehicle
 // (perch::sim) with its ArduCopter-like flight controller (perch::fc), its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The world a mission flies in (hil/missions/*-world.yaml): the structure
 // (a board at its height, e.g. the beam), the pads lying on it, the flight

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A one-vehicle mission in real time over a pseudo-terminal, with the real
 // `perch-companion mission` as a child process (the landing's real-time

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Byte faults of a serial link, as a pure core (time injected): one
 // direction of the relay between the flight controller's MAVLink endpoint

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The companion as a child process: fork/exec with stdout and stderr to a
 // log file, every other descriptor closed, stopped with SIGTERM (SIGKILL

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The real-time HIL's two clock reads, in one place: the absolute sleep that
 // paces the 400 Hz loops and the frame streamer on CLOCK_MONOTONIC, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The camera of the real-time HIL: renders what the vehicle's camera sees
 // at each capture instant and delivers the frame over the HIL frame channel

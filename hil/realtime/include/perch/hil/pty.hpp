@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A pseudo-terminal pair for the real-time HIL: the harness (simulated
 // flight controller) owns the master, the companion opens the slave path as

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One precision landing in real time over a pseudo-terminal, with the real
 // companion program as a separate process.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A stock ArduCopter flight controller set up as its user sets it up for
 // perch: the PLND_* values `perch-companion ardupilot-params --mount M`

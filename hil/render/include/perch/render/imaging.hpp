@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The imaging chain of a simulated camera: what happens between the scene's
 // radiance and the bytes the companion receives, and named profiles of it.
 //

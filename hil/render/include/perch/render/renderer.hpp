@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Camera renderer: what a calibrated camera sees of AprilTag pads lying on a
 // textured ground (and of extra tags anywhere in the world).
 //

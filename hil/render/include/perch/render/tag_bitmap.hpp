@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // An AprilTag bitmap as an OpenCV image (geometry::tag_bitmap, which
 // documents how it is made from libapriltag's family tables).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // IMU: gyro and accelerometer at a fixed rate (400 Hz) with white noise,
 // a residual bias after the flight controller's boot calibration, and a bias

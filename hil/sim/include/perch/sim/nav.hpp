@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Navigation solution standing in for the flight controller's EKF.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Airframe presets from the paper's two vehicles. Every number and its
 // source or rationale is in hil/sim/README.md ("Presets").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Optional downward rangefinder (a LiDAR like the LightWare SF11 or TFmini
 // class): distance along body +z from its mount to the surface below,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // 6-DoF rigid body in local NED with body FRD axes at the centre of gravity.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Rotors: geometry, thrust curve, first-order motor lag, reaction torque.
 //

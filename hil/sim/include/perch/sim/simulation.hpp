@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The simulated world at a fixed step: vehicle, wind, IMU, navigation
 // solution and rangefinder, all seeded from one campaign seed.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The multirotor: rigid body + rotors + aerodynamic drag + ground contact.
 //

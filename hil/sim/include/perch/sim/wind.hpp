@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Wind: mean wind plus Dryden turbulence, low-altitude model.
 //

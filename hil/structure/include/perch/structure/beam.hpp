@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Simply supported Euler–Bernoulli beam by modal superposition.
 //
 // Model (SI units throughout; x_m is the distance along the beam from support A):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One measurement setup on the beam: excitation -> modal response -> sensor nodes -> record.
 //
 // Excitation (either or both):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Digital Butterworth low-pass filter as a cascade of biquads (bilinear transform with
 // pre-warped cutoff). Order 2M has M sections with quality factors
 //   Q_m = 1 / (2 sin(pi (2m + 1) / (4M))),   m = 0..M-1,

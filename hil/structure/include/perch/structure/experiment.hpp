@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The paper's relocated-sensor experiment on the beam (Section 4.2): several setups, each a
 // set of locations holding one sensor node, sharing a reference location.
 //

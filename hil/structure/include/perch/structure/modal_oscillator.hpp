@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Exact discrete-time integration of one damped modal oscillator.
 //
 //   eta'' + 2 zeta omega eta' + omega^2 eta = u(t)            (u in N/sqrt(kg) for a

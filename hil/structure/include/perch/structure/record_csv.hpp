@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Writes a setup record as CSV (format "perch-beam-record v1", read by companion/modal):
 //
 //   # perch-beam-record v1

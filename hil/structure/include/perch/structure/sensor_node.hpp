@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Accelerometer + wireless sensing node, like the paper's (Section 4.2).
 //
 // Signal chain for one node, applied to the true acceleration a(t) [m/s^2] at its position,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A modal survey set up by setups, for the adaptive layout (issue 18): the candidate pads, the
 // sensors' true and registered positions per pad, the records of the setups measured so far
 // (beam_sim.hpp at the true positions), their identification (companion/modal analysis.hpp at

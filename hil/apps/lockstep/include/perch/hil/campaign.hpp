@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Campaign statistics: the summary of many landing runs (summary.json and
 // the table perch-hil-campaign prints), and the shards of a campaign: a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The simulated vehicle and the flight-controller core in one loop, in
 // simulated time. Each tick (one IMU period, 2.5 ms): the controller reads

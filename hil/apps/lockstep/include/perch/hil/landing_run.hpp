@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One precision landing in lockstep: simulated vehicle, the flight-controller
 // core with its MAVLink endpoint hosting the firmware library, and a vision

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The flight a HIL landing asks of the flight controller, shared by the
 // lockstep run (landing_run.cpp) and the real-time pty run (hil/realtime):

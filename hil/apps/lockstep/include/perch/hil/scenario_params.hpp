@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A scenario's `params:` block: flight-controller (ArduCopter names) and
 // firmware-library (PLND_*) parameters set before a run, the way a ground

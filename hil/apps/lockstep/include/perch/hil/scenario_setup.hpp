@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // From a Scenario to the simulation and flight-controller configuration of
 // one run. Run i of a campaign uses the seed seed·1000003 + i, so any run can

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A synthetic vision front end: what the companion's pipeline would report
 // for each camera frame, computed from the harness's ground truth plus the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The rendered vision source: each due frame is rendered by perch::render at
 // the true camera pose and processed by the companion's own per-frame core
