@@ -6,6 +6,8 @@ perch_add_gtest(companion_vision_test SOURCES vision_test.cpp
 perch_add_gtest(companion_camera_test SOURCES camera_test.cpp LIBS perch::companion_camera opencv_imgcodecs)
 perch_add_gtest(companion_link_test SOURCES link_test.cpp
                 LIBS perch::companion_link perch::companion_vision perch::render)
+# LandingTarget.DecodedByPerchMavDump decodes the encoder's frame with perch-mav.
+add_dependencies(companion_link_test perch-mav)
 find_package(nlohmann_json REQUIRED)
 perch_add_gtest(companion_apps_test SOURCES apps_test.cpp
                 LIBS perch::companion_padtools perch::companion_vision perch::render
