@@ -38,7 +38,8 @@ perch_format_fuzz(world_fuzz 1 ${src}/hil/mission/src/world_config.cpp
                   ${src}/companion/util/src/yaml_reader.cpp ${src}/companion/config/src/pad.cpp
                   ${src}/companion/config/src/calibration.cpp ${src}/companion/config/src/mount.cpp)
 perch_format_fuzz(scenario_fuzz 2 ${src}/hil/scenarios/src/scenario.cpp
-                  ${src}/hil/scenarios/src/scenario_yaml.cpp)
+                  ${src}/hil/scenarios/src/scenario_yaml.cpp
+                  ${src}/companion/util/src/yaml_reader.cpp)
 perch_format_fuzz(modal_fuzz 3 ${src}/companion/modal/src/record.cpp
                   ${src}/companion/modal/src/positions.cpp
                   ${src}/companion/modal/src/mission_log.cpp
