@@ -20,7 +20,8 @@ int ardupilot_params_command(int argc, char** argv);
 Expected<HoldMode> hold_mode_option(const cli::Args& args);
 
 // Options common to all: --calib --pad --mount --scale-calib --decimate
-// --sigma --threads --no-track.
+// --sigma --threads --no-track --response-gamma (the calibration's
+// response_gamma by default).
 struct VisionSetup {
   Calibration calib;
   PadLayout pad;
@@ -35,8 +36,8 @@ Expected<VisionSetup> vision_setup(const cli::Args& args);
 Expected<Pipeline> make_pipeline(const VisionSetup& setup, int width_px, int height_px,
                                  MicrosClock clock);
 
-inline const std::set<std::string> kVisionValues{"calib",    "pad",   "mount",
-                                                 "decimate", "sigma", "threads"};
+inline const std::set<std::string> kVisionValues{"calib", "pad",     "mount",         "decimate",
+                                                 "sigma", "threads", "response-gamma"};
 inline const std::set<std::string> kVisionFlags{"scale-calib", "no-track"};
 
 }  // namespace perch::companion

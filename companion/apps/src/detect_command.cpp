@@ -70,7 +70,7 @@ Expected<Eigen::Quaterniond> attitude_for(const AttitudeSource& a, const std::st
 
 int detect_command(int argc, char** argv) {
   auto values = kVisionValues;
-  values.insert({"images", "video", "camera", "frames", "attitude", "response-gamma"});
+  values.insert({"images", "video", "camera", "frames", "attitude"});
   auto args = cli::parse(argc, argv, 2, values, kVisionFlags);
   if (!args) {
     std::cerr << "perch-companion detect: " << args.error() << "\n";
@@ -108,14 +108,6 @@ int detect_command(int argc, char** argv) {
       a.table = std::move(t.value());
     }
     attitude = std::move(a);
-  }
-  if (args->has("response-gamma")) {
-    auto g = args->number("response-gamma", 1.0);
-    if (!g) {
-      std::cerr << "perch-companion detect: " << g.error() << "\n";
-      return 2;
-    }
-    setup->config.detector.response_gamma = *g;
   }
   auto source = open_source(spec);
   if (!source) {

@@ -9,7 +9,7 @@
 //   perch-companion run|mission --config /etc/perch/companion.yaml [options]   (the service)
 //
 // Common options: --mount M, --scale-calib, --decimate D, --sigma S,
-// --threads N, --no-track. See companion/apps/README.md.
+// --threads N, --no-track, --response-gamma G. See companion/apps/README.md.
 #include <iostream>
 
 #include "commands.hpp"
@@ -43,6 +43,13 @@ Expected<VisionSetup> vision_setup(const cli::Args& args) {
   s.config.detector.sigma_px = *sigma;
   s.config.detector.threads = static_cast<int>(*threads);
   s.config.tracker.enabled = !args.has("no-track");
+  // The camera's tone curve: the calibration's, unless --response-gamma.
+  auto gamma = args.number("response-gamma", s.calib.response_gamma);
+  if (!gamma) return make_error(gamma.error());
+  if (!(*gamma >= 0.5 && *gamma <= 4.0))
+    return make_error("--response-gamma: must be within 0.5..4 (1: a linear camera), not " +
+                      args.get("response-gamma"));
+  s.config.detector.response_gamma = *gamma;
   return s;
 }
 

@@ -4,6 +4,11 @@
 # Representative values (fixed-focus 4 mm lens, ~60 deg diagonal field of
 # view, fx ~ fy ~ 810 px at 640x480, mild barrel/pincushion terms); calibrate
 # your own camera and replace this file for flight.
+# perch also reads `response_gamma`, the camera's tone curve (absent: 1, a
+# linear camera). A webcam's MJPEG output is gamma-encoded, about 2.2: add
+# `response_gamma: 2.2` for a real C270 (or pass --response-gamma), so that
+# the corners are refined on linear intensity. The HIL passes its simulated
+# camera's curve on the command line instead.
 calibration_time: "default"
 image_width: 640
 image_height: 480

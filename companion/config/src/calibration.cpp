@@ -30,11 +30,12 @@ const std::vector<std::string> kOpenCvKeys = {"calibration_time",
                                               "per_view_reprojection_errors",
                                               "extrinsic_parameters",
                                               "image_points",
-                                              "grid_points"};
-const std::vector<std::string> kRosKeys = {"image_width",          "image_height",
-                                           "camera_name",          "camera_matrix",
-                                           "distortion_model",     "distortion_coefficients",
-                                           "rectification_matrix", "projection_matrix"};
+                                              "grid_points",
+                                              "response_gamma"};
+const std::vector<std::string> kRosKeys = {
+    "image_width",          "image_height",      "camera_name",
+    "camera_matrix",        "distortion_model",  "distortion_coefficients",
+    "rectification_matrix", "projection_matrix", "response_gamma"};
 
 struct MatrixNode {
   int rows = 0;
@@ -124,6 +125,8 @@ Expected<Calibration> read_calibration(YamlReader& r, const YAML::Node& root) {
     }
     c.distortion = d.data;
   }
+  // perch's own key, in either dialect: the camera's tone curve (1: linear).
+  r.real(root, "", "response_gamma", c.response_gamma, false, util::within(0.5, 4.0));
   for (const char* key : {"rectification_matrix", "projection_matrix"}) {
     MatrixNode unused;
     if (!opencv && root[key]) read_matrix(r, root, key, false, 1e7, unused);

@@ -72,6 +72,7 @@ Expected<MissionCompanionConfig> load_mission_companion_config(const std::string
   MissionCompanionConfig c;
   c.vehicle = *me;
   c.calib = std::move(calib);
+  c.pipeline.detector.response_gamma = c.calib.response_gamma;
   c.mount = std::move(mount);
   for (const mission::Location& l : me->config.locations) {
     if (l.action == mission::LocationAction::kRegister) {

@@ -63,7 +63,8 @@ void FrameStreamer::work() {
       job = jobs_.front();
     }
     const int64_t t0 = companion::monotonic_us();
-    const cv::Mat gray = renderer_.render(scene_, job.world_from_camera, imaging_, job.index);
+    const cv::Mat gray =
+        renderer_.render(scene_, job.world_from_camera, job.motion, imaging_, job.index);
     const int64_t t1 = companion::monotonic_us();
     const bool late = t1 > job.deliver_mono_us;
     if (!late) sleep_until_mono_us(job.deliver_mono_us);

@@ -125,8 +125,9 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
   // Ground plane under the pad (a structure's sides are not rendered).
   scene.ground.ground_z_m = s.pad.structure ? 0.0 : cfg.terrain.surface_down_m(pad.x(), pad.y());
   scene.ground.seed = seed;
-  render::Imaging imaging;
-  imaging.exposure = s.camera.lighting;
+  // The scenario's imaging chain, as the lockstep's rendered camera.
+  render::Imaging imaging = s.camera.imaging;
+  imaging.exposure *= s.camera.lighting;
   render::RendererOptions ropt;
   ropt.supersample = opt.supersample;
   const render::Renderer renderer(*calib, ropt);
@@ -139,8 +140,10 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
   if (!server) return make_error(server.error());
   r.companion_log = opt.work_dir + "/companion.log";
   std::vector<std::string> companion_argv = {
-      opt.companion_path, "run",      "--serial", pty->slave_path(), "--camera", "unix:" + sock,
-      "--calib",          calib_path, "--pad",    pad_path,          "--mount",  mount_path};
+      opt.companion_path, "run", "--serial", pty->slave_path(), "--camera", "unix:" + sock,
+      "--calib", calib_path, "--pad", pad_path, "--mount", mount_path,
+      // The simulated camera's tone curve, as its calibration would declare it.
+      "--response-gamma", std::to_string(render::response_gamma_of(imaging))};
   if (!opt.companion_signing_key_path.empty())
     companion_argv.insert(companion_argv.end(), {"--signing-key", opt.companion_signing_key_path});
   if (!opt.companion_accept_unsigned.empty())
@@ -259,6 +262,9 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
         job.capture_mono_us = epoch + static_cast<int64_t>(t_cap);
         job.deliver_mono_us = job.capture_mono_us + static_cast<int64_t>(latency_ms * 1e3);
         job.world_from_camera = render::camera_pose(world_from_body, mount);
+        const auto& body = sim.truth().body;
+        job.motion =
+            render::camera_motion(body.q_ned_body, body.vel_ned_mps, body.rate_body_radps, mount);
         camera.post(job);
       }
     }

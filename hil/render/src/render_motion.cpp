@@ -11,17 +11,24 @@
 // calibration's distortion both ways). The output is the mean over k of the
 // reference frame sampled at q_k(p) (bilinear). This is exact for any
 // rotation and, for translation, on the reference plane (the pads and the
-// ground under them; parallax off the plane is ignored). The maps are made
-// on a grid every kGrid pixels and interpolated bilinearly (the flow is
-// smooth at that scale); N is the longest smear over the grid in half
-// pixels (at least 1: a rolling shutter alone shifts rows without blur),
-// at most kMaxSamples.
+// ground under them; parallax off the plane is ignored). q(p) is mapped at
+// the opening and the closing of p's exposure on a grid every kGrid pixels
+// (bilinear between nodes: the flow is smooth at that scale), and q_k(p)
+// lies on the segment between them (the path's curvature over one exposure
+// is far below a pixel). The samples are spaced along the longest smear by
+// half a pixel on a sharp frame and up to a pixel on a defocused one
+// (motion_plan), at most kMaxSamples, at least 1 (a rolling shutter alone
+// shifts rows without blur). Pixels whose samples cannot reach a board see
+// only the ground, whose finest feature (the fine texture cell, a shadow's
+// soft edge) spans several pixels: they are sampled every half of that
+// feature at the ground's farthest visible depth, often once.
 //
 // A frame rendered without a motion, with motion_blur_px > 0, moves by a
 // rotation about the axis perpendicular to motion_blur_angle_rad that
 // carries the image centre motion_blur_px over the exposure.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <opencv2/imgproc.hpp>
 
@@ -95,15 +102,16 @@ Eigen::Isometry3d pose_at(const Eigen::Isometry3d& world_from_camera, const Came
 
 }  // namespace
 
-// Where each grid node's ray at sub-frame slice k (of n) lands in the
-// reference frame; nodes whose ray misses the plane keep their own pixel.
+// Where each grid node's ray lands in the reference frame at time
+// slice x exposure after its row's reference time (slice -1/2: the row's
+// exposure opens, +1/2: it closes); nodes whose ray misses the plane keep
+// their own pixel.
 static void grid_map(const std::vector<Eigen::Vector3d>& rays, int gw, int gh, int height_px,
                      const geometry::CameraModel& camera, const Plane& plane,
-                     const Eigen::Isometry3d& world_from_camera, const Motion& mo, int k, int n,
+                     const Eigen::Isometry3d& world_from_camera, const Motion& mo, double slice,
                      std::vector<Eigen::Vector2f>& out) {
   out.resize(static_cast<std::size_t>(gw) * gh);
   const Eigen::Isometry3d camera_from_world = world_from_camera.inverse();
-  const double slice = (k + 0.5) / n - 0.5;  // of the exposure
   for (int j = 0; j < gh; ++j) {
     const double y = std::min(j * kGrid, height_px - 1);
     const double row_t = mo.readout_s * (y / std::max(height_px - 1, 1) - 0.5);
@@ -125,6 +133,23 @@ static void grid_map(const std::vector<Eigen::Vector3d>& rays, int gw, int gh, i
   }
 }
 
+// The farthest depth (camera z, m) at which a grid node's ray meets the
+// ground plane at the reference pose; infinity when any node sees past it.
+static double farthest_ground_depth_m(const std::vector<Eigen::Vector3d>& rays,
+                                      const Eigen::Isometry3d& world_from_camera,
+                                      double ground_z_m) {
+  const Eigen::Vector3d c = world_from_camera.translation();
+  double farthest = 0.0;
+  for (const Eigen::Vector3d& r : rays) {
+    const Eigen::Vector3d d = world_from_camera.linear() * r;
+    if (!(std::abs(d.z()) > 1e-12)) return std::numeric_limits<double>::infinity();
+    const double t = (ground_z_m - c.z()) / d.z();  // r has z = 1: t is the depth
+    if (!(t > 0.0)) return std::numeric_limits<double>::infinity();
+    farthest = std::max(farthest, t);
+  }
+  return farthest;
+}
+
 Renderer::MotionPlan Renderer::motion_plan(const Scene& scene,
                                            const Eigen::Isometry3d& world_from_camera,
                                            const std::optional<CameraMotion>& motion,
@@ -133,62 +158,139 @@ Renderer::MotionPlan Renderer::motion_plan(const Scene& scene,
   const Motion mo = effective_motion(motion, imaging, calib_.fx_px);
   if (!mo.active()) return plan;
   const Plane plane = reference_plane(scene);
-  // The smear: slices 0 and 1 of 2 (a quarter and three quarters of the
-  // exposure), row by row.
-  std::vector<Eigen::Vector2f> first, last;
-  grid_map(grid_rays_, grid_w_, grid_h_, calib_.height_px, camera_, plane, world_from_camera, mo, 0,
-           2, first);
-  grid_map(grid_rays_, grid_w_, grid_h_, calib_.height_px, camera_, plane, world_from_camera, mo, 1,
-           2, last);
-  double longest = 0.0;
-  for (std::size_t i = 0; i < first.size(); ++i)
-    longest = std::max(longest, static_cast<double>((last[i] - first[i]).norm()));
-  // Slices 0 and 1 of 2 are a half exposure apart: the whole smear is twice.
-  plan.max_smear_px = 2.0 * longest;
-  plan.samples = std::clamp(static_cast<int>(std::ceil(plan.max_smear_px / 0.5)), 1, kMaxSamples);
+  std::vector<Eigen::Vector2f> open, close;
+  grid_map(grid_rays_, grid_w_, grid_h_, calib_.height_px, camera_, plane, world_from_camera, mo,
+           -0.5, open);
+  grid_map(grid_rays_, grid_w_, grid_h_, calib_.height_px, camera_, plane, world_from_camera, mo,
+           0.5, close);
+  double longest = 0.0, farthest = 0.0;
+  for (std::size_t i = 0; i < open.size(); ++i) {
+    longest = std::max(longest, static_cast<double>((close[i] - open[i]).norm()));
+    const Eigen::Vector2f own(static_cast<float>((i % grid_w_) * kGrid),
+                              static_cast<float>((i / grid_w_) * kGrid));
+    farthest = std::max({farthest, static_cast<double>((open[i] - own).norm()),
+                         static_cast<double>((close[i] - own).norm())});
+  }
+  plan.max_smear_px = longest;
+  plan.max_shift_px = farthest;
+  // Sample spacing along the smear: half a pixel on a sharp frame; on a
+  // defocused one 1.4 sigma, at most a pixel (the Gaussian leaves a ripple
+  // of exp(-2 pi^2 sigma^2 / spacing^2) < 1e-4 of the edge's step).
+  const double spacing = std::clamp(1.4 * imaging.defocus_sigma_px, 0.5, 1.0);
+  plan.samples =
+      std::clamp(static_cast<int>(std::ceil(plan.max_smear_px / spacing)), 1, kMaxSamples);
+  // The ground away from the boards: its finest feature (the fine texture
+  // cell, a shadow's soft edge) at its farthest visible depth, sampled
+  // every half of that.
+  double feature_m = scene.ground.fine_cell_m;
+  if (scene.shadow) feature_m = std::min(feature_m, scene.shadow->softness_m);
+  if (scene.lighting.shadow_edge)
+    feature_m = std::min(feature_m, scene.lighting.shadow_edge->softness_m);
+  const double depth_m =
+      farthest_ground_depth_m(grid_rays_, world_from_camera, scene.ground.ground_z_m);
+  const double ground_spacing = std::max(spacing, 0.5 * feature_m * calib_.fx_px / depth_m);
+  plan.ground_samples =
+      std::clamp(static_cast<int>(std::ceil(plan.max_smear_px / ground_spacing)), 1, plan.samples);
   return plan;
 }
 
+namespace {
+
+// A full-resolution map from the grid, bilinear between nodes (kGrid apart;
+// the last row and column of nodes lie at or beyond the image's edge): each
+// row's nodes first, then kGrid pixels per node interval.
+void expand_grid(const std::vector<Eigen::Vector2f>& grid, int gw, int gh, cv::Mat& map_x,
+                 cv::Mat& map_y) {
+  const int w = map_x.cols, h = map_x.rows;
+  std::vector<float> row_x(static_cast<std::size_t>(gw)), row_y(static_cast<std::size_t>(gw));
+  for (int y = 0; y < h; ++y) {
+    const int j = y / kGrid;
+    const float fy = static_cast<float>(y - j * kGrid) / kGrid;
+    const Eigen::Vector2f* g0 = &grid[static_cast<std::size_t>(j) * gw];
+    const Eigen::Vector2f* g1 = &grid[static_cast<std::size_t>(std::min(j + 1, gh - 1)) * gw];
+    for (int i = 0; i < gw; ++i) {
+      row_x[i] = g0[i].x() + (g1[i].x() - g0[i].x()) * fy;
+      row_y[i] = g0[i].y() + (g1[i].y() - g0[i].y()) * fy;
+    }
+    float* mx = map_x.ptr<float>(y);
+    float* my = map_y.ptr<float>(y);
+    for (int i = 0; i * kGrid < w; ++i) {
+      const int i1 = std::min(i + 1, gw - 1);
+      const float x0 = row_x[i], dx = row_x[i1] - x0;
+      const float y0 = row_y[i], dy = row_y[i1] - y0;
+      const int n = std::min(kGrid, w - i * kGrid);
+      for (int t = 0; t < n; ++t) {
+        const float f = static_cast<float>(t) / kGrid;
+        mx[i * kGrid + t] = x0 + dx * f;
+        my[i * kGrid + t] = y0 + dy * f;
+      }
+    }
+  }
+}
+
+// One thread's working images for the motion pass, kept between frames
+// (render() may run on several threads at once).
+struct MotionScratch {
+  cv::Mat open_x, open_y, step_x, step_y, map_x, map_y, warped, sum, out;
+};
+
+// The mean over n sub-frame slices of the reference frame, in the rectangle
+// `area` of the output: slice k samples at open + (k + 1/2) / n (close - open).
+void mean_of_slices(const cv::Mat& reference, MotionScratch& s, int n, const cv::Rect& area) {
+  cv::Mat map_x = s.map_x(area), map_y = s.map_y(area), warped = s.warped(area), sum = s.sum(area);
+  for (int k = 0; k < n; ++k) {
+    const double f = (k + 0.5) / n;
+    cv::scaleAdd(s.step_x(area), f, s.open_x(area), map_x);
+    cv::scaleAdd(s.step_y(area), f, s.open_y(area), map_y);
+    cv::remap(reference, k == 0 ? sum : warped, map_x, map_y, cv::INTER_LINEAR,
+              cv::BORDER_REPLICATE);
+    if (k > 0) sum += warped;
+  }
+  cv::Mat dst = s.out(area);
+  sum.convertTo(dst, CV_32FC1, 1.0 / n);
+}
+
+}  // namespace
+
 void Renderer::apply_motion(cv::Mat& radiance, const Scene& scene,
                             const Eigen::Isometry3d& world_from_camera,
-                            const std::optional<CameraMotion>& motion,
-                            const Imaging& imaging) const {
+                            const std::optional<CameraMotion>& motion, const Imaging& imaging,
+                            const cv::Rect& boards_px) const {
   const MotionPlan plan = motion_plan(scene, world_from_camera, motion, imaging);
   if (plan.samples == 0) return;
   const Motion mo = effective_motion(motion, imaging, calib_.fx_px);
   const Plane plane = reference_plane(scene);
   const int w = radiance.cols, h = radiance.rows;
-  cv::Mat map_x(h, w, CV_32FC1), map_y(h, w, CV_32FC1), warped;
-  cv::Mat sum = cv::Mat::zeros(h, w, CV_32FC1);
-  std::vector<Eigen::Vector2f> grid;
-  for (int k = 0; k < plan.samples; ++k) {
-    grid_map(grid_rays_, grid_w_, grid_h_, h, camera_, plane, world_from_camera, mo, k,
-             plan.samples, grid);
-    // Bilinear between grid nodes (kGrid apart; the last row and column of
-    // nodes lie at or beyond the image's edge).
-    for (int y = 0; y < h; ++y) {
-      const int j = y / kGrid;
-      const float fy = static_cast<float>(y - j * kGrid) / kGrid;
-      const Eigen::Vector2f* g0 = &grid[static_cast<std::size_t>(j) * grid_w_];
-      const Eigen::Vector2f* g1 =
-          &grid[static_cast<std::size_t>(std::min(j + 1, grid_h_ - 1)) * grid_w_];
-      float* mx = map_x.ptr<float>(y);
-      float* my = map_y.ptr<float>(y);
-      for (int x = 0; x < w; ++x) {
-        const int i = x / kGrid;
-        const int i1 = std::min(i + 1, grid_w_ - 1);
-        const float fx = static_cast<float>(x - i * kGrid) / kGrid;
-        const Eigen::Vector2f top = g0[i] + (g0[i1] - g0[i]) * fx;
-        const Eigen::Vector2f bottom = g1[i] + (g1[i1] - g1[i]) * fx;
-        const Eigen::Vector2f q = top + (bottom - top) * fy;
-        mx[x] = q.x();
-        my[x] = q.y();
-      }
-    }
-    cv::remap(radiance, warped, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    sum += warped;
+  std::vector<Eigen::Vector2f> open, close;
+  grid_map(grid_rays_, grid_w_, grid_h_, h, camera_, plane, world_from_camera, mo, -0.5, open);
+  grid_map(grid_rays_, grid_w_, grid_h_, h, camera_, plane, world_from_camera, mo, 0.5, close);
+  thread_local MotionScratch scratch;
+  MotionScratch& s = scratch;
+  for (cv::Mat* m :
+       {&s.open_x, &s.open_y, &s.step_x, &s.step_y, &s.map_x, &s.map_y, &s.warped, &s.sum, &s.out})
+    m->create(h, w, CV_32FC1);  // no-op when the size is the same as last frame's
+  expand_grid(open, grid_w_, grid_h_, s.open_x, s.open_y);
+  expand_grid(close, grid_w_, grid_h_, s.step_x, s.step_y);
+  cv::subtract(s.step_x, s.open_x, s.step_x);
+  cv::subtract(s.step_y, s.open_y, s.step_y);
+  const cv::Rect image(0, 0, w, h);
+  // Pixels whose slices can reach a board get every slice; the rest of the
+  // image, ground only, the ground's (fewer) slices.
+  const int reach = static_cast<int>(std::ceil(plan.max_shift_px)) + 3;
+  const cv::Rect detail =
+      boards_px.empty() ? cv::Rect()
+                        : cv::Rect(boards_px.x - reach, boards_px.y - reach,
+                                   boards_px.width + 2 * reach, boards_px.height + 2 * reach) &
+                              image;
+  if (plan.ground_samples == plan.samples || detail == image) {
+    mean_of_slices(radiance, s, plan.samples, image);
+  } else {
+    mean_of_slices(radiance, s, plan.ground_samples, image);
+    if (!detail.empty()) mean_of_slices(radiance, s, plan.samples, detail);
   }
-  radiance = sum * (1.0 / plan.samples);
+  // The result replaces the frame; the frame's buffer becomes the next
+  // frame's output (radiance is the caller's, made per frame).
+  s.out.copyTo(radiance);
 }
 
 }  // namespace perch::render

@@ -104,7 +104,11 @@ cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& world_from
   shade_centres(frame, radiance, classes);
   if (options_.supersample > 1 && !frame.boards.empty())
     supersample_edges(frame, classes, radiance);
-  return develop(radiance, scene, world_from_camera, motion, imaging, noise_seed);
+  const cv::Rect boards_px =
+      frame.bx1 >= frame.bx0 && frame.by1 >= frame.by0
+          ? cv::Rect(frame.bx0, frame.by0, frame.bx1 - frame.bx0 + 1, frame.by1 - frame.by0 + 1)
+          : cv::Rect();
+  return develop(radiance, scene, world_from_camera, motion, imaging, noise_seed, boards_px);
 }
 
 // Geometry and visibility: the ground plane and every board in the camera
@@ -236,11 +240,11 @@ void Renderer::add_board(Frame& frame, const companion::PadLayout& pad,
 cv::Mat Renderer::develop(cv::Mat& radiance, const Scene& scene,
                           const Eigen::Isometry3d& world_from_camera,
                           const std::optional<CameraMotion>& motion, const Imaging& imaging,
-                          uint64_t noise_seed) const {
+                          uint64_t noise_seed, const cv::Rect& boards_px) const {
   if (imaging.defocus_sigma_px > 0.0) {
     cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), imaging.defocus_sigma_px);
   }
-  apply_motion(radiance, scene, world_from_camera, motion, imaging);
+  apply_motion(radiance, scene, world_from_camera, motion, imaging, boards_px);
   add_noise(radiance, imaging, noise_seed);
   cv::Mat frame = tone_and_quantise(radiance, imaging);
   if (imaging.jpeg_quality > 0) frame = jpeg_round_trip(frame, imaging.jpeg_quality);

@@ -37,6 +37,27 @@ TEST(Calibration, BothDialectsGiveIdenticalIntrinsics) {
   EXPECT_NEAR(cv_calib->fx_px, 810.0, 20.0);
 }
 
+TEST(Calibration, ResponseGammaIsOptionalInEitherDialectAndChecked) {
+  const std::string base =
+      "image_width: 640\nimage_height: 480\n"
+      "camera_matrix: {rows: 3, cols: 3, data: [800, 0, 320, 0, 800, 240, 0, 0, 1]}\n"
+      "distortion_coefficients: {rows: 1, cols: 5, data: [0, 0, 0, 0, 0]}\n";
+  auto linear = parse_calibration(base, "cam.yaml");
+  ASSERT_TRUE(linear.ok()) << linear.error();
+  EXPECT_EQ(linear->response_gamma, 1.0);  // absent: a linear camera
+  auto webcam = parse_calibration(base + "response_gamma: 2.2\n", "cam.yaml");
+  ASSERT_TRUE(webcam.ok()) << webcam.error();
+  EXPECT_DOUBLE_EQ(webcam->response_gamma, 2.2);
+  auto ros = parse_calibration(base + "distortion_model: plumb_bob\nresponse_gamma: 1.8\n",
+                               "ost.yaml");
+  ASSERT_TRUE(ros.ok()) << ros.error();
+  EXPECT_DOUBLE_EQ(ros->response_gamma, 1.8);
+  auto bad = parse_calibration(base + "response_gamma: 22\n", "cam.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("cam.yaml:5"), std::string::npos) << bad.error();
+  EXPECT_NE(bad.error().find("response_gamma"), std::string::npos) << bad.error();
+}
+
 TEST(Calibration, ErrorsNameFileLineAndKey) {
   const std::string missing_k =
       "image_width: 640\nimage_height: 480\ndistortion_coefficients: {rows: 1, cols: 5, data: "

@@ -285,11 +285,21 @@ camera:
   EXPECT_EQ(m.tone, ToneCurve::kSrgb);
   EXPECT_EQ(m.defocus_sigma_px, camera_profile("c270")->defocus_sigma_px);  // the profile's
   EXPECT_DOUBLE_EQ(ok.scenario->camera.illumination_gradient_per_m, 0.1);
-  // Default: the legacy profile, so existing scenarios render as before.
-  const auto def = hil::load_scenario_string("name: t\nvehicle: x8\n", "<string>");
-  ASSERT_TRUE(def.ok());
-  EXPECT_EQ(def.scenario->camera.profile, "legacy");
-  EXPECT_EQ(def.scenario->camera.imaging.jpeg_quality, 0);
+  // Default: the webcam profile, with or without a camera section.
+  for (const char* text :
+       {"name: t\nvehicle: x8\n", "name: t\nvehicle: x8\ncamera: {rate_hz: 20}\n"}) {
+    const auto def = hil::load_scenario_string(text, "<string>");
+    ASSERT_TRUE(def.ok());
+    EXPECT_EQ(def.scenario->camera.profile, "c270");
+    EXPECT_EQ(def.scenario->camera.imaging.jpeg_quality, 80);
+    EXPECT_EQ(def.scenario->camera.imaging.tone, ToneCurve::kGamma);
+  }
+  // legacy keeps the linear frame of earlier versions.
+  const auto old =
+      hil::load_scenario_string("name: t\nvehicle: x8\ncamera: {profile: legacy}\n", "<string>");
+  ASSERT_TRUE(old.ok());
+  EXPECT_EQ(old.scenario->camera.imaging.jpeg_quality, 0);
+  EXPECT_EQ(old.scenario->camera.imaging.tone, ToneCurve::kLinear);
   const auto bad =
       hil::load_scenario_string("name: t\nvehicle: x8\ncamera: {profile: nikon}\n", "<string>");
   ASSERT_FALSE(bad.ok());

@@ -67,14 +67,8 @@ class VisionCamera : public VisionSource {
     Eigen::Isometry3d world_from_body = Eigen::Isometry3d::Identity();
     world_from_body.linear() = truth.q_ned_body.toRotationMatrix();
     world_from_body.translation() = truth.pos_ned_m;
-    // The camera's motion during the exposure: the body's velocity plus
-    // the lever arm's, and the body rates in camera axes.
-    render::CameraMotion motion;
-    const Eigen::Matrix3d r_nb = truth.q_ned_body.toRotationMatrix();
-    motion.velocity_world_mps =
-        truth.vel_ned_mps + r_nb * truth.rate_body_radps.cross(mount_.lever_arm_body_m);
-    motion.angular_velocity_camera_radps =
-        mount_.rotation_body_from_camera.transpose() * truth.rate_body_radps;
+    const render::CameraMotion motion =
+        render::camera_motion(truth.q_ned_body, truth.vel_ned_mps, truth.rate_body_radps, mount_);
     const cv::Mat gray = renderer_->render(scene_, render::camera_pose(world_from_body, mount_),
                                            motion, imaging_, seed_ * 1000003ULL + counters_.frames);
     counters_.last_frame_mean_dn = cv::mean(gray)[0];
@@ -170,7 +164,14 @@ VisionFactory rendered_vision_factory(std::string* error) {
       layout = *custom;
     }
     const companion::CameraMount mount = mount_for(cfg.airframe.camera_pos_body_m);
-    auto pipeline = companion::Pipeline::create(cal, layout, mount, companion::PipelineConfig{});
+    // The scenario's imaging chain (camera.profile and camera.imaging),
+    // its gain scaled by camera.lighting; the companion knows the camera's
+    // tone curve, as its calibration file would declare it.
+    render::Imaging imaging = s.camera.imaging;
+    imaging.exposure *= s.camera.lighting;
+    companion::PipelineConfig pcfg;
+    pcfg.detector.response_gamma = render::response_gamma_of(imaging);
+    auto pipeline = companion::Pipeline::create(cal, layout, mount, pcfg);
     if (!pipeline) return nullptr;
     render::Scene scene;
     Eigen::Isometry3d world_from_pad = Eigen::Isometry3d::Identity();
@@ -188,10 +189,6 @@ VisionFactory rendered_vision_factory(std::string* error) {
     scene.lighting.gradient_per_m = s.camera.illumination_gradient_per_m;
     scene.lighting.direction_rad = s.camera.illumination_direction_deg * M_PI / 180;
     scene.lighting.origin_ned_m = world_from_pad.translation().head<2>();
-    // The scenario's imaging chain (camera.profile and camera.imaging),
-    // its gain scaled by camera.lighting.
-    render::Imaging imaging = s.camera.imaging;
-    imaging.exposure *= s.camera.lighting;
     auto delivery = synthetic_camera_config(s, cfg.airframe.camera_pos_body_m);
     if (!delivery) return nullptr;
     return std::make_unique<VisionCamera>(renderer, std::move(pipeline).value(), std::move(scene),

@@ -36,6 +36,11 @@ struct Calibration {
   double skew_px = 0.0;
   // k1 k2 p1 p2 [k3 [k4 k5 k6]], as OpenCV orders them.
   std::vector<double> distortion;
+  // The camera's tone curve, DN = 255 (E / E_white)^(1 / response_gamma):
+  // 1 for a linear (machine-vision) camera, about 2.2 for a webcam's
+  // gamma-encoded output. Optional key `response_gamma` in either dialect;
+  // the detector linearises with it before refining corners.
+  double response_gamma = 1.0;
   CalibrationDialect dialect = CalibrationDialect::kOpenCv;
   std::string source;  // file name, for messages
 

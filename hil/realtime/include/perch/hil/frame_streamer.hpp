@@ -30,6 +30,7 @@ struct FrameJob {
   int64_t capture_mono_us = 0;  // stamp sent with the frame
   int64_t deliver_mono_us = 0;  // when it may reach the companion
   Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
+  render::CameraMotion motion;  // during the exposure (motion blur, rolling shutter)
 };
 
 struct FrameStreamStats {

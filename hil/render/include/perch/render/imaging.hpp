@@ -68,6 +68,22 @@ struct Imaging {
   int jpeg_quality = 0;  // 1..100; 0: no JPEG
 };
 
+// The response_gamma a calibration file declares for a camera with this
+// chain (companion DetectorConfig): its gamma, 2.2 for sRGB (a 2.2 power
+// is within 1.4 % of white of the sRGB curve above 3 % of white, 3.4 %
+// below), 1 when linear.
+inline double response_gamma_of(const Imaging& m) {
+  switch (m.tone) {
+    case ToneCurve::kLinear:
+      return 1.0;
+    case ToneCurve::kGamma:
+      return m.gamma;
+    case ToneCurve::kSrgb:
+      return 2.2;
+  }
+  return 1.0;
+}
+
 // Named profiles (the scenario's camera.profile):
 //   legacy          what hil/render always did (linear, no JPEG, global
 //                   shutter, no exposure time): the default of the

@@ -150,8 +150,10 @@ class Renderer {
   // sub-frame poses, and the longest image displacement (px) over the
   // exposure (for tests and benchmarks).
   struct MotionPlan {
-    int samples = 0;  // 0: no motion term
+    int samples = 0;         // 0: no motion term; where a board can be seen
+    int ground_samples = 0;  // elsewhere (the ground alone), <= samples
     double max_smear_px = 0.0;
+    double max_shift_px = 0.0;  // farthest a sample lies from its pixel
   };
   MotionPlan motion_plan(const Scene& scene, const Eigen::Isometry3d& world_from_camera,
                          const std::optional<CameraMotion>& motion, const Imaging& imaging) const;
@@ -187,13 +189,14 @@ class Renderer {
   void supersample_edges(const Frame& frame, const cv::Mat& classes, cv::Mat& radiance) const;
   cv::Mat develop(cv::Mat& radiance, const Scene& scene, const Eigen::Isometry3d& world_from_camera,
                   const std::optional<CameraMotion>& motion, const Imaging& imaging,
-                  uint64_t noise_seed) const;
+                  uint64_t noise_seed, const cv::Rect& boards_px) const;
   void add_noise(cv::Mat& radiance, const Imaging& imaging, uint64_t noise_seed) const;
   cv::Mat tone_and_quantise(const cv::Mat& radiance, const Imaging& imaging) const;
   // The sub-frame warp (render_motion.cpp).
   void apply_motion(cv::Mat& radiance, const Scene& scene,
                     const Eigen::Isometry3d& world_from_camera,
-                    const std::optional<CameraMotion>& motion, const Imaging& imaging) const;
+                    const std::optional<CameraMotion>& motion, const Imaging& imaging,
+                    const cv::Rect& boards_px) const;
   // Tag bitmaps by (family, id), made on first use (render() is const and
   // may run on several threads: the cache is locked).
   cv::Mat cached_bitmap(const std::string& family, int id) const;
@@ -211,6 +214,13 @@ cv::Mat jpeg_round_trip(const cv::Mat& gray, int quality);
 // composed with the mount (rotation + lever arm), geometry::camera_pose.
 Eigen::Isometry3d camera_pose(const Eigen::Isometry3d& world_from_body,
                               const companion::CameraMount& mount);
+
+// The camera's motion during an exposure from the body's: the body's
+// velocity plus the lever arm's (world frame), and the body rates in camera
+// axes.
+CameraMotion camera_motion(const Eigen::Quaterniond& q_ned_body, const Eigen::Vector3d& vel_ned_mps,
+                           const Eigen::Vector3d& rate_body_radps,
+                           const companion::CameraMount& mount);
 
 // world_from_body from a position and ZYX Euler angles (geometry::body_pose).
 using geometry::body_pose;

@@ -68,9 +68,12 @@ struct Scenario {
     double blackout_after_land_s = -1.0;
     double lighting = 1.0;  // rendered vision: exposure (1 = white paper at ~224 DN)
     /// Rendered vision: the imaging chain (perch/render/imaging.hpp), the
-    /// named profile with the file's `imaging:` overrides applied.
-    std::string profile = "legacy";
-    render::Imaging imaging;
+    /// named profile with the file's `imaging:` overrides applied. The
+    /// default is the webcam the paper flew (`c270`: gamma-encoded MJPEG,
+    /// rolling shutter, motion blur from the vehicle's motion); `legacy` is
+    /// the linear, sharp, noise-only frame of earlier versions.
+    std::string profile = "c270";
+    render::Imaging imaging = *render::camera_profile("c270");
     /// Rendered vision: light falling off across the ground (1/m along
     /// `illumination_direction_deg` from north); 0: even.
     double illumination_gradient_per_m = 0.0;
