@@ -284,9 +284,18 @@ void Renderer::apply_motion(cv::Mat& radiance, const Scene& scene,
                               image;
   if (plan.ground_samples == plan.samples || detail == image) {
     mean_of_slices(radiance, s, plan.samples, image);
-  } else {
+  } else if (detail.empty()) {
     mean_of_slices(radiance, s, plan.ground_samples, image);
-    if (!detail.empty()) mean_of_slices(radiance, s, plan.samples, detail);
+  } else {
+    mean_of_slices(radiance, s, plan.samples, detail);
+    // The ground around it: the bands above and below, then either side.
+    const cv::Rect bands[] = {cv::Rect(0, 0, w, detail.y),
+                              cv::Rect(0, detail.br().y, w, h - detail.br().y),
+                              cv::Rect(0, detail.y, detail.x, detail.height),
+                              cv::Rect(detail.br().x, detail.y, w - detail.br().x, detail.height)};
+    for (const cv::Rect& band : bands) {
+      if (!band.empty()) mean_of_slices(radiance, s, plan.ground_samples, band);
+    }
   }
   // The result replaces the frame; the frame's buffer becomes the next
   // frame's output (radiance is the caller's, made per frame).

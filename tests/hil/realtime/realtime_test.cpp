@@ -262,8 +262,9 @@ TEST(RealtimeSigning, AWrongKeyIsRefusedBothWaysNothingFliesAndBothSayWhy) {
   EXPECT_EQ(l.summary["landing_targets_in"], 0) << l.output;
   // The companion refused the FC's and said why.
   const std::string log = read_text(l.summary["companion"]["log"]);
-  EXPECT_NE(log.find("frames with a bad signature: signed with another key"), std::string::npos)
-      << log;
+  // "refused N frames with a bad signature: ..." ("1 frame" when the first
+  // refusal is put into words before the next arrives, on a loaded machine).
+  EXPECT_NE(log.find(" with a bad signature: signed with another key"), std::string::npos) << log;
   const CompanionSigning c = companion_signing(log);
   EXPECT_GT(c.bad_signatures, 0) << log;
   EXPECT_EQ(c.authenticated, 0) << log;

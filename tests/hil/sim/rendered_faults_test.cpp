@@ -3,6 +3,7 @@
 // rendered by perch::render and processed by the companion's pipeline
 // (libapriltag + multi-tag PnP), so these cases exercise the real detector.
 // Short flights (2 m) keep each case to a few seconds of CPU.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -113,17 +114,27 @@ CameraCounters one_frame(const Scenario& s, CameraObservation* obs = nullptr) {
 }
 
 // camera.lighting is the renderer's exposure: at 0.3 the frame is much
-// darker, and libapriltag's adaptive threshold still finds the pad.
+// darker, and libapriltag's adaptive threshold still finds the pad. On the
+// linear legacy chain the mean falls with the light; on the webcam's (the
+// default, gamma 2.2) as its power 1/2.2 (0.3^(1/2.2) = 0.58).
 TEST(RenderedScenarioKeys, LightingSetsTheExposure) {
-  Scenario s = scenario("");
-  const CameraCounters bright = one_frame(s);
-  s.camera.lighting = 0.3;
-  const CameraCounters dark = one_frame(s);
-  EXPECT_EQ(bright.delivered, 1u);
-  EXPECT_EQ(dark.delivered, 1u);
-  // Ground albedo 0.42 x 255 = 107 DN before vignetting and the pad's paper.
-  EXPECT_GT(bright.last_frame_mean_dn, 80.0);
-  EXPECT_LT(dark.last_frame_mean_dn, 0.45 * bright.last_frame_mean_dn);
+  for (const char* profile : {"legacy", "c270"}) {
+    Scenario s = scenario("");
+    s.camera.imaging = *render::camera_profile(profile);
+    const CameraCounters bright = one_frame(s);
+    s.camera.lighting = 0.3;
+    const CameraCounters dark = one_frame(s);
+    EXPECT_EQ(bright.delivered, 1u) << profile;
+    EXPECT_EQ(dark.delivered, 1u) << profile;
+    // Ground albedo 0.42 x 255 = 107 DN before vignetting and the pad's paper.
+    EXPECT_GT(bright.last_frame_mean_dn, 80.0) << profile;
+    const double ratio = dark.last_frame_mean_dn / bright.last_frame_mean_dn;
+    if (std::string(profile) == "legacy") {
+      EXPECT_LT(ratio, 0.45);
+    } else {
+      EXPECT_NEAR(ratio, std::pow(0.3, 1 / 2.2), 0.06);
+    }
+  }
 }
 
 // pad.layout names the pad file both the renderer draws and the pipeline

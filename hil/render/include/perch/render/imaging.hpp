@@ -85,10 +85,10 @@ inline double response_gamma_of(const Imaging& m) {
 }
 
 // Named profiles (the scenario's camera.profile):
-//   legacy          what hil/render always did (linear, no JPEG, global
-//                   shutter, no exposure time): the default of the
-//                   scenarios until the detector is robust to the rest
-//   c270            a Logitech C270-class webcam: 10 ms exposure, 30 ms
+//   legacy          what hil/render did before the chain (linear, no
+//                   JPEG, global shutter, no exposure time): Imaging{}
+//   c270            the scenarios' default (hil::Scenario::Camera): a
+//                   Logitech C270-class webcam: 10 ms exposure, 30 ms
 //                   rolling readout, defocus 0.7 px, 2 DN read noise, shot
 //                   noise, vignetting 0.25, gamma 2.2, MJPEG quality 80
 //                   (1.5 px of motion for frames rendered still)
