@@ -55,3 +55,11 @@ add_executable(identity_hashes identity_hashes.cpp)
 target_include_directories(identity_hashes PRIVATE ${PERCH_SOURCE_DIR}/tests/unit/companion)
 target_link_libraries(identity_hashes PRIVATE perch::companion_vision perch::render)
 perch_target_warnings(identity_hashes)
+
+# Why far tags are missed: build/bin/vision_far_diag [frames_per_height] [seed] [profile]
+add_executable(vision_far_diag vision_far_diag.cpp)
+target_include_directories(vision_far_diag PRIVATE ${PERCH_SOURCE_DIR}/tests/unit/companion)
+target_include_directories(vision_far_diag SYSTEM PRIVATE /usr/include/apriltag)
+target_link_libraries(vision_far_diag PRIVATE perch::companion_vision perch::render
+                      PkgConfig::APRILTAG opencv_imgcodecs)
+perch_target_warnings(vision_far_diag)

@@ -9,6 +9,8 @@
 // Environment: PERCH_RESPONSE_GAMMA=g declares tone curve g to the
 // detector instead of the profile's (1: undeclared); PERCH_MAX_HAMMING=n;
 // PERCH_NO_SHARPEN=1 (the quad search's unsharp mask off);
+// PERCH_SEARCH_SHARPEN_SIGMA=s (its sigma, px); PERCH_DECODE_SHARPENING=x
+// (libapriltag's decode sharpening; 0.25 is libapriltag's default);
 // PERCH_ACCURACY_VERBOSE=1 prints failed frames.
 //
 // profiles: a comma list of clean, webcam, harsh, defocus0.7, motion1.5,
@@ -98,6 +100,10 @@ void run_profile(testing::DefaultPad& s, const testing::Degradation& d, int per_
     cfg.detector.response_gamma = std::atof(g);
   if (const char* h = std::getenv("PERCH_MAX_HAMMING")) cfg.detector.max_hamming = std::atoi(h);
   if (std::getenv("PERCH_NO_SHARPEN")) cfg.detector.search_sharpen_amount = 0.0;
+  if (const char* v = std::getenv("PERCH_SEARCH_SHARPEN_SIGMA"))
+    cfg.detector.search_sharpen_sigma_px = std::atof(v);
+  if (const char* v = std::getenv("PERCH_DECODE_SHARPENING"))
+    cfg.detector.sharpening = std::atof(v);
   auto created = companion::Pipeline::create(s.calib, s.pad, s.mount, cfg);
   if (!created) {
     std::fprintf(stderr, "bench_vision_chain: %s\n", created.error().c_str());

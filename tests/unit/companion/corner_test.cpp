@@ -81,10 +81,14 @@ Bias far_tag_bias(const DetectorConfig& config, double distance_m, int frames, d
 // At 12 m the 22.4 cm tag spans ~20 px (2.5 px per module). libapriltag's
 // corners sit ~0.07 px (sharp) to ~0.13 px (0.6 px defocus) off the truth,
 // which is ~1 % of range; the bitmap alignment with a fitted blur brings
-// the mean offset below 0.03 px for both and lowers the scatter.
+// the mean offset below 0.03 px for both and lowers the scatter. The
+// baseline is libapriltag on the frame as it is (no refinement and none
+// of the detector's unsharp mask, which by itself moves these corners by
+// a few hundredths of a pixel).
 TEST(CornerRefiner, RemovesTheBiasOfSmallTagCorners) {
   DetectorConfig plain;
   plain.corner_refine.max_side_px = 0.0;
+  plain.search_sharpen_amount = 0.0;
   const DetectorConfig refined;
   for (double blur : {0.0, 0.6}) {
     const Bias a = far_tag_bias(plain, 12.0, 10, blur, 7);

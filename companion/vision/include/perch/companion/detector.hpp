@@ -27,7 +27,19 @@ struct DetectorConfig {
   double search_decimate = 2.0;
   double sigma_px = 0.0;  // Gaussian blur before the quad search; 0: none
   int threads = 1;
-  double sharpening = 0.25;  // decode sharpening (libapriltag default)
+  // Decode sharpening: libapriltag samples one value per module (at its
+  // centre, through the quad's homography) and adds sharpening x the
+  // grid's Laplacian (4 v - the 4 neighbours) before thresholding. Blur
+  // spreads a module into its neighbours; on the 22.4 cm tag at 12 m
+  // (~1.7 px modules) through the webcam chain, libapriltag's default 0.25
+  // leaves 3 or more bit errors in 22 of 100 frames (seed 1 of
+  // bench_vision_chain; every quad is found), 1.0 in 6. The Laplacian
+  // cancels a smooth offset of the threshold (shadow, gradient) and on a
+  // sharp tag (every module +-c from the threshold) only adds to a
+  // module's own sign, so large tags decode as before; it amplifies
+  // per-sample noise about 2.6x against 0.25 (sqrt(5^2 + 4) / sqrt(2^2 +
+  // 0.25)), which the contrast of large modules absorbs.
+  double sharpening = 1.0;
   bool refine_edges = true;
   // Bit errors corrected (0..2). Blur flips bits of small tags (the 22.4 cm
   // tag at 12 m has ~1.9 px modules); a corrected detection carries
@@ -51,11 +63,14 @@ struct DetectorConfig {
   // Unsharp mask of the quad search's (and bit decoding's) input:
   // I + amount (I - G_sigma * I). Blur thins a far tag's one-module black
   // border until its thresholded ring breaks and no quad is found (the
-  // 22.4 cm tag at 12 m, ~1.9 px modules: 7 of 40 webcam-profile frames
-  // found without, 39 with sigma 1.5, amount 1). The filter is symmetric,
-  // so it moves no edge; the corner refinement sees the unsharpened image.
-  // 0: off.
-  double search_sharpen_sigma_px = 1.5;
+  // 22.4 cm tag at 12 m, ~1.7-1.9 px modules: 7 of 40 webcam-profile frames
+  // found without, 39 with sigma 1.5, amount 1). Sigma 1 (about half a
+  // module there) lifts the contrast of single modules more than 1.5 and
+  // still finds every quad: with the decode sharpening above, 94 of 100
+  // such frames decode within 2 bits against 92 at 1.5 (seed 1). The
+  // filter is symmetric, so it moves no edge; the corner refinement sees
+  // the unsharpened image. 0: off.
+  double search_sharpen_sigma_px = 1.0;
   double search_sharpen_amount = 1.0;
   // Small tags' corners re-fitted against their bitmap (corner_refiner.hpp).
   CornerRefineConfig corner_refine;
