@@ -96,13 +96,13 @@ int main(int argc, char** argv) {
   if (scenario_path.empty()) return usage("--scenario is required");
   ScenarioLoad load = load_scenario_file(scenario_path);
   if (!load.ok()) {
-    for (const ScenarioError& e : load.errors)
+    for (const perch::util::Error& e : load.errors)
       std::fprintf(stderr, "%s\n", e.to_string().c_str());
     return 2;
   }
   Scenario s = *load.scenario;
   if (const auto errors = check_scenario_params(s); !errors.empty()) {
-    for (const ScenarioError& e : errors)
+    for (const perch::util::Error& e : errors)
       std::fprintf(stderr, "%s\n", e.to_string().c_str());
     return 2;
   }

@@ -171,7 +171,7 @@ companion::Expected<WorldConfig> parse_world(const std::string& yaml_text, const
     w.conditions_file = join_path(base_dir, cond);
     const ScenarioLoad s = load_scenario_file(w.conditions_file);
     if (!s.ok()) {
-      for (const ScenarioError& e : s.errors)
+      for (const util::Error& e : s.errors)
         rd.error(root["conditions"], "conditions", e.to_string());
     } else {
       w.conditions = *s.scenario;

@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
   }
   ScenarioLoad load = load_scenario_file(scenario_path);
   if (!load.ok()) {
-    for (const ScenarioError& e : load.errors)
+    for (const perch::util::Error& e : load.errors)
       std::cerr << e.to_string() << "\n";
     return 2;
   }

@@ -32,12 +32,4 @@ std::optional<Estimator> estimator_from_string(std::string_view s) {
   return std::nullopt;
 }
 
-std::string ScenarioError::to_string() const {
-  std::string s = file;
-  if (line > 0) s += ":" + std::to_string(line);
-  s += ": ";
-  if (!key.empty()) s += key + ": ";
-  return s + problem;
-}
-
 }  // namespace perch::hil

@@ -304,8 +304,7 @@ ScenarioLoad load_scenario_string(const std::string& yaml, const std::string& or
     read(rd, *doc, s);
     if (rd.ok()) out.scenario = s;
   }
-  for (const util::Error& e : rd.errors())
-    out.errors.push_back({e.file, e.line, e.key, e.problem});
+  out.errors = rd.errors();
   return out;
 }
 

@@ -61,7 +61,7 @@ TEST(ScenarioParams, AreSetBeforeTheRunAndBadOnesNameFileLineAndKey) {
       "test.yaml");
   ASSERT_TRUE(l.ok());
   ASSERT_EQ(l.scenario->params.size(), 3u);
-  const std::vector<ScenarioError> errs = check_scenario_params(*l.scenario);
+  const std::vector<util::Error> errs = check_scenario_params(*l.scenario);
   ASSERT_EQ(errs.size(), 2u);
   EXPECT_EQ(errs[0].file, "test.yaml");
   EXPECT_EQ(errs[0].line, 4);

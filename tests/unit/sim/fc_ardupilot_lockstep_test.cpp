@@ -58,7 +58,7 @@ TEST(ArduPilotLockstep, ScenarioParamsGoToTheTableThatKnowsThem) {
       scenario("vehicle: x8\nparams:\n  PLND_SLOW_ALT: 1.0\n  PLND_LAG: 0.05\n  PLND_NOPE: 1\n");
   // PLND_SLOW_ALT is the firmware library's, PLND_LAG ArduCopter's: both
   // fine; PLND_NOPE is no one's.
-  const std::vector<ScenarioError> errs = check_scenario_params(s);
+  const std::vector<util::Error> errs = check_scenario_params(s);
   ASSERT_EQ(errs.size(), 1u);
   EXPECT_EQ(errs[0].key, "params.PLND_NOPE");
   EXPECT_EQ(errs[0].line, 5);

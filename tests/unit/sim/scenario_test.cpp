@@ -20,7 +20,7 @@ std::string scenario_dir() {
 
 std::string all_errors(const ScenarioLoad& l) {
   std::string s;
-  for (const ScenarioError& e : l.errors)
+  for (const util::Error& e : l.errors)
     s += e.to_string() + "\n";
   return s;
 }

@@ -24,9 +24,9 @@ struct Tables {
 
 }  // namespace
 
-std::vector<ScenarioError> apply_scenario_params(const Scenario& s, fc::ParamStore& store,
-                                                 FcKind kind) {
-  std::vector<ScenarioError> errors;
+std::vector<util::Error> apply_scenario_params(const Scenario& s, fc::ParamStore& store,
+                                               FcKind kind) {
+  std::vector<util::Error> errors;
   if (kind == FcKind::perch) store.set("PLND_EST_MODE", static_cast<double>(s.estimator));
   for (const ParamOverride& p : s.params) {
     const fc::ParamSetResult r = store.set(p.name, p.value);
@@ -48,13 +48,13 @@ std::vector<ScenarioError> apply_scenario_params(const Scenario& s, fc::ParamSto
   return errors;
 }
 
-std::vector<ScenarioError> check_scenario_params(const Scenario& s) {
-  std::vector<ScenarioError> errors;
+std::vector<util::Error> check_scenario_params(const Scenario& s) {
+  std::vector<util::Error> errors;
   for (const FcKind kind : {FcKind::perch, FcKind::ardupilot}) {
     Tables t(s, kind);
-    for (ScenarioError& e : apply_scenario_params(s, t.store, kind)) {
+    for (util::Error& e : apply_scenario_params(s, t.store, kind)) {
       bool seen = false;
-      for (const ScenarioError& o : errors)
+      for (const util::Error& o : errors)
         seen = seen || (o.key == e.key && o.line == e.line);
       if (!seen) errors.push_back(std::move(e));
     }

@@ -35,6 +35,8 @@ struct Error {
     if (!key.empty()) m += key + ": ";
     return m + problem;
   }
+  // The same text, under the name hil's programs print it with.
+  std::string to_string() const { return message(); }
 };
 
 // One message per line.

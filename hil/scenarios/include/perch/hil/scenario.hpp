@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "perch/render/imaging.hpp"
+#include "perch/util/expected.hpp"
 
 namespace perch::hil {
 
@@ -107,17 +108,9 @@ struct Scenario {
   std::vector<ParamOverride> params;  // in file order
 };
 
-struct ScenarioError {
-  std::string file;
-  int line = 0;  // 1-based; 0 when unknown
-  std::string key;
-  std::string problem;
-  std::string to_string() const;
-};
-
 struct ScenarioLoad {
   std::optional<Scenario> scenario;
-  std::vector<ScenarioError> errors;
+  std::vector<util::Error> errors;
   bool ok() const { return scenario.has_value(); }
 };
 

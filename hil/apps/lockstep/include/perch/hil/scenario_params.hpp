@@ -18,9 +18,9 @@ namespace perch::hil {
 /// `FcKind::ardupilot`). An entry that only the other kind's table knows is
 /// skipped (a scenario tunes both). Returns one error per entry that is
 /// unknown to both or out of range, naming file, line and key.
-std::vector<ScenarioError> apply_scenario_params(const Scenario& s, fc::ParamStore& store,
-                                                 FcKind kind = FcKind::perch);
+std::vector<util::Error> apply_scenario_params(const Scenario& s, fc::ParamStore& store,
+                                               FcKind kind = FcKind::perch);
 /// The same check against throw-away controllers of both kinds, for the
 /// command-line tools to call right after loading (nothing is flown).
-std::vector<ScenarioError> check_scenario_params(const Scenario& s);
+std::vector<util::Error> check_scenario_params(const Scenario& s);
 }  // namespace perch::hil
