@@ -113,7 +113,7 @@ void AcPrecLand::drop() {
 
 void AcPrecLand::start(const Eigen::Vector3d& rel, const NavRecord& at, uint64_t now_us) {
   const double dist = rel.norm();
-  const double sigma = 0.02 + 0.01 * dist * (1.0 + at.rate_rps);
+  const double sigma = 0.02 + 0.01 * dist * (1.0 + at.rate_radps);
   for (int a = 0; a < 2; ++a)
     kf_[a].init(rel[a], sigma * sigma, -at.vel_ned_mps[a], kInitVelSigmaMps * kInitVelSigmaMps);
   est_.state = AcTargetState::initialising;
@@ -132,7 +132,7 @@ void AcPrecLand::fuse(const Eigen::Vector3d& rel, const NavRecord& at) {
     return;
   }
   const double dist = rel.norm();
-  const double sigma = 0.02 + 0.01 * dist * (1.0 + at.rate_rps);
+  const double sigma = 0.02 + 0.01 * dist * (1.0 + at.rate_radps);
   const double var = sigma * sigma;
   const bool inlier = kf_[0].nis(rel.x(), var) < kNisGate && kf_[1].nis(rel.y(), var) < kNisGate;
   if (!inlier && outlier_run_ < kOutlierRunMax) {
@@ -183,7 +183,8 @@ const AcEstimate& AcPrecLand::update(const FcInput& nav,
                                      const std::vector<ReceivedLandingTarget>& targets,
                                      bool in_land, double height_above_home_m) {
   const uint64_t now = nav.time_us;
-  NavRecord rec{now, nav.q_ned_body, nav.vel_ned_mps, nav.pos_ned_m, 0.0, nav.gyro_body_rps.norm()};
+  NavRecord rec{
+      now, nav.q_ned_body, nav.vel_ned_mps, nav.pos_ned_m, 0.0, nav.gyro_body_radps.norm()};
   rec.height_m = nav.range_m ? *nav.range_m : height_above_home_m;
   history_.push_back(rec);
   while (history_.size() > 2 && history_.front().time_us + kHistoryUs < now)

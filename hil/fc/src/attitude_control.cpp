@@ -10,7 +10,7 @@ AttitudeControl::AttitudeControl(const AttitudeParams& p)
 
 Eigen::Vector3d AttitudeControl::rate_target(const Eigen::Quaterniond& q_ned_body,
                                              const Eigen::Quaterniond& q_target,
-                                             const Eigen::Vector3d& ff_rate_body_rps,
+                                             const Eigen::Vector3d& ff_rate_body_radps,
                                              double dt_s) const {
   Eigen::Quaterniond qe = q_ned_body.conjugate() * q_target;
   if (qe.w() < 0) qe.coeffs() *= -1;  // shortest way round
@@ -20,7 +20,7 @@ Eigen::Vector3d AttitudeControl::rate_target(const Eigen::Quaterniond& q_ned_bod
   r.x() = sqrt_controller(e.x(), p_.ang_rll_p, p_.accel_r_max_radss, dt_s);
   r.y() = sqrt_controller(e.y(), p_.ang_pit_p, p_.accel_p_max_radss, dt_s);
   r.z() = sqrt_controller(e.z(), p_.ang_yaw_p, p_.accel_y_max_radss, dt_s);
-  r += ff_rate_body_rps;
+  r += ff_rate_body_radps;
   r.x() = constrain(r.x(), -p_.rate_rp_max_rads, p_.rate_rp_max_rads);
   r.y() = constrain(r.y(), -p_.rate_rp_max_rads, p_.rate_rp_max_rads);
   r.z() = constrain(r.z(), -p_.rate_y_max_rads, p_.rate_y_max_rads);

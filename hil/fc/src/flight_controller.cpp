@@ -211,7 +211,7 @@ const std::vector<double>& FlightController::update(const FcInput& in) {
   if (crash_check(dt)) return out_;
 
   const bool lower = mixer_.limits().throttle_lower;
-  if (land_.update(lower, in_.accel_ned_mps2, in_.gyro_body_rps, in_.vel_ned_mps.z(), dt)) {
+  if (land_.update(lower, in_.accel_ned_mps2, in_.gyro_body_radps, in_.vel_ned_mps.z(), dt)) {
     flying_ = false;
     out_ = mixer_.idle(true);
     text(kSeverityInfo, "Land complete");
@@ -264,7 +264,7 @@ bool FlightController::touchdown_update(const ModeDemand& d, double dt) {
   td.accel_down_mps2 = in_.accel_ned_mps2.z();
   td.thrust_frac = status_.throttle / std::max(pos_.thr_hover(), 0.05);
   td.tilt_rad = std::acos(constrain(in_.q_ned_body.toRotationMatrix()(2, 2), -1.0, 1.0));
-  td.rate_rps = in_.gyro_body_rps.norm();
+  td.rate_radps = in_.gyro_body_radps.norm();
   td.land_detector_maybe = land_.maybe_landed();
   return touchdown_.update(td, dt);
 }
@@ -302,7 +302,7 @@ void FlightController::run_flight(double dt) {
     thrust = std::min(z_out, status_.throttle - pos_.thr_hover() * dt / p_.touchdown_spool_s);
     thrust = std::max(thrust, -0.05);
   } else if (dem.manual) {
-    targets_.yaw_rad = wrap_pi(targets_.yaw_rad + pilot_.yaw * p_.pilot_yaw_rate_max_rps * dt);
+    targets_.yaw_rad = wrap_pi(targets_.yaw_rad + pilot_.yaw * p_.pilot_yaw_rate_max_radps * dt);
     q_tgt = Eigen::Quaterniond(
         Eigen::AngleAxisd(targets_.yaw_rad, Eigen::Vector3d::UnitZ()) *
         Eigen::AngleAxisd(pilot_.pitch * p_.pilot_angle_max_rad, Eigen::Vector3d::UnitY()) *
@@ -323,7 +323,7 @@ void FlightController::run_flight(double dt) {
 
   const Eigen::Vector3d rate_tgt =
       att_.rate_target(in_.q_ned_body, q_tgt, Eigen::Vector3d::Zero(), dt);
-  RateDemand d = att_.rate_control(rate_tgt, in_.gyro_body_rps, mixer_.limits(), dt);
+  RateDemand d = att_.rate_control(rate_tgt, in_.gyro_body_radps, mixer_.limits(), dt);
   if (soft) {
     // On the feet the frame cannot follow the attitude target, so the rate
     // integrators would wind up and the mixer would raise the collective to
@@ -348,7 +348,7 @@ void FlightController::run_flight(double dt) {
   status_.touchdown = touchdown_.counters();
   status_.thr_hover = pos_.thr_hover();
   status_.attitude_target = q_tgt;
-  status_.rate_target_body_rps = rate_tgt;
+  status_.rate_target_body_radps = rate_tgt;
   status_.pos_target_ned_m =
       Eigen::Vector3d(pxy ? pxy->x() : p.x(), pxy ? pxy->y() : p.y(), pz ? *pz : p.z());
   status_.vel_target_ned_mps = Eigen::Vector3d(

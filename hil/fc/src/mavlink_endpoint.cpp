@@ -434,9 +434,9 @@ void MavlinkEndpoint::tick(uint64_t now_us, const PowerInput& power) {
     a.pitch =
         static_cast<float>(std::asin(std::clamp(2 * (q.w() * q.y() - q.z() * q.x()), -1.0, 1.0)));
     a.yaw = static_cast<float>(yaw_of(q));
-    a.rollspeed = static_cast<float>(nav.gyro_body_rps.x());
-    a.pitchspeed = static_cast<float>(nav.gyro_body_rps.y());
-    a.yawspeed = static_cast<float>(nav.gyro_body_rps.z());
+    a.rollspeed = static_cast<float>(nav.gyro_body_radps.x());
+    a.pitchspeed = static_cast<float>(nav.gyro_body_radps.y());
+    a.yawspeed = static_cast<float>(nav.gyro_body_radps.z());
     send(a);
   }
   if (due(streams_[kLocal], now_us)) {

@@ -32,9 +32,9 @@ fw::NavSample to_nav_sample(const FcInput& in) {
   n.pos_ned_m = {static_cast<float>(in.pos_ned_m.x()), static_cast<float>(in.pos_ned_m.y()),
                  static_cast<float>(in.pos_ned_m.z())};
   n.has_gyro = true;
-  n.gyro_body_radps = {static_cast<float>(in.gyro_body_rps.x()),
-                       static_cast<float>(in.gyro_body_rps.y()),
-                       static_cast<float>(in.gyro_body_rps.z())};
+  n.gyro_body_radps = {static_cast<float>(in.gyro_body_radps.x()),
+                       static_cast<float>(in.gyro_body_radps.y()),
+                       static_cast<float>(in.gyro_body_radps.z())};
   return n;
 }
 

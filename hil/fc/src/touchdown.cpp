@@ -50,7 +50,7 @@ bool TouchdownDetector::update(const TouchdownInput& in, double dt_s) {
   const double r = std::max(in.thrust_frac, 0.0);
   const double a_free = kGravity_mps2 * (1.0 - r);
   supported_ = r < p_.thrust_max_frac && accel_f_ < a_free - p_.accel_margin_mps2 &&
-               in.rate_rps < p_.rate_max_rps;
+               in.rate_radps < p_.rate_max_radps;
 
   if (!in.landing || cmd <= 0.05)
     sinking_seen_ = false;
@@ -74,7 +74,8 @@ bool TouchdownDetector::update(const TouchdownInput& in, double dt_s) {
   // The ground stopped the sink: decelerated upward harder than the rotors,
   // below hover, can push (a real lift, not the filter lagging a cut).
   const bool impact = sinking_seen_ && r < p_.thrust_max_frac && accel_f_ < -p_.impact_accel_mps2 &&
-                      in.vel_down_mps > -p_.rise_max_mps && in.rate_rps < p_.impact_rate_max_rps;
+                      in.vel_down_mps > -p_.rise_max_mps &&
+                      in.rate_radps < p_.impact_rate_max_radps;
   const bool confirmed = timer_s_ >= p_.confirm_s && supported_;
   if (in.landing && !latched_ && (confirmed || impact) && in.tilt_rad <= p_.release_tilt_rad) {
     latched_ = true;

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
         t.push_back(loop.time_s());
         y.push_back(rpy.x());
         f << loop.time_s() - t0 << ',' << (loop.time_s() >= t0 ? step_deg : 0) << ',' << rpy.x()
-          << ',' << loop.fc().status().rate_target_body_rps.x() * 180 / M_PI << ','
+          << ',' << loop.fc().status().rate_target_body_radps.x() * 180 / M_PI << ','
           << loop.sim().truth().body.rate_body_radps.x() * 180 / M_PI << '\n';
       }
       const Metrics m = metrics(t, y, t0, 0.0, step_deg);

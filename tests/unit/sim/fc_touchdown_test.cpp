@@ -78,7 +78,7 @@ TEST(Touchdown, AStallInFreeAirIsNotATouchdown) {
   TouchdownInput tumbling = descending();
   tumbling.vel_down_mps = 0.0;
   tumbling.thrust_frac = 0.3;
-  tumbling.rate_rps = 4.0;
+  tumbling.rate_radps = 4.0;
   EXPECT_FALSE(run(d, tumbling, 0.5));
 }
 
@@ -95,14 +95,14 @@ TEST(Touchdown, AnImpactLatchesAtOnceWhateverTheNavigationsSinkRate) {
   strike.vel_down_mps = 0.1;
   strike.thrust_frac = 0.1;
   strike.accel_down_mps2 = -7.0;
-  strike.rate_rps = 0.4;
+  strike.rate_radps = 0.4;
   EXPECT_TRUE(run(d, strike, 0.03));
   EXPECT_EQ(d.counters().latched_on_impact, 1u);
   // The same strike spinning the frame (a beam's edge under one side) is not
   // a touchdown: it is about to tip off.
   TouchdownDetector e;
   run(e, descending(), 1.0);
-  strike.rate_rps = 1.2;
+  strike.rate_radps = 1.2;
   EXPECT_FALSE(run(e, strike, 0.03));
   // Nor is a lift in free air: rotors below hover decelerate the sink at
   // most to a_free, never upward at 3 m/s².

@@ -8,7 +8,7 @@ fc::FcInput to_fc_input(const sim::SensorFrame& s,
   fc::FcInput in;
   in.time_us = s.nav.time_us;
   in.q_ned_body = s.nav.q_ned_body;
-  in.gyro_body_rps = s.nav.rate_body_radps;
+  in.gyro_body_radps = s.nav.rate_body_radps;
   in.vel_ned_mps = s.nav.vel_ned_mps;
   in.pos_ned_m = s.nav.pos_ned_m;
   in.accel_ned_mps2 = s.nav.accel_ned_mps2;

@@ -155,7 +155,7 @@ class AcPrecLand {
     Eigen::Quaterniond q_ned_body;
     Eigen::Vector3d vel_ned_mps, pos_ned_m;
     double height_m;  // above home (no rangefinder): the LOS distance fallback
-    double rate_rps;
+    double rate_radps;
   };
   /// The target relative to the CG in NED from one message, with the
   /// attitude of `at`; nullopt (counted) when unusable.

@@ -42,14 +42,14 @@ class AttitudeControl {
   /// feed-forward body rate (rad/s).
   Eigen::Vector3d rate_target(const Eigen::Quaterniond& q_ned_body,
                               const Eigen::Quaterniond& q_target,
-                              const Eigen::Vector3d& ff_rate_body_rps, double dt_s) const;
+                              const Eigen::Vector3d& ff_rate_body_radps, double dt_s) const;
   /// Rate loop on the (unfiltered) gyro; filters it internally.
-  RateDemand rate_control(const Eigen::Vector3d& rate_target_body_rps,
-                          const Eigen::Vector3d& gyro_body_rps, const MixerLimits& last_limits,
+  RateDemand rate_control(const Eigen::Vector3d& rate_target_body_radps,
+                          const Eigen::Vector3d& gyro_body_radps, const MixerLimits& last_limits,
                           double dt_s);
   /// Clears integrators (on the ground, at spool-up).
   void reset();
-  const Eigen::Vector3d& filtered_gyro_rps() const { return gyro_f_; }
+  const Eigen::Vector3d& filtered_gyro_radps() const { return gyro_f_; }
   const AttitudeParams& params() const { return p_; }
   AttitudeParams& params() { return p_; }
 

@@ -61,14 +61,14 @@ struct FcParams {
   double crash_trigger_s = 2.0;       // CRASH_CHECK_TRIGGER_SEC
   double crash_speed_max_mps = 10.0;  // CRASH_CHECK_SPEED_MAX
   double pilot_angle_max_rad = 0.5236;
-  double pilot_yaw_rate_max_rps = 3.14;
+  double pilot_yaw_rate_max_radps = 3.14;
 };
 
 /// One tick of input. Everything is the navigation solution, never truth.
 struct FcInput {
   uint64_t time_us = 0;
   Eigen::Quaterniond q_ned_body = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d gyro_body_rps = Eigen::Vector3d::Zero();  // bias-corrected
+  Eigen::Vector3d gyro_body_radps = Eigen::Vector3d::Zero();  // bias-corrected
   Eigen::Vector3d vel_ned_mps = Eigen::Vector3d::Zero();
   Eigen::Vector3d pos_ned_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_ned_mps2 = Eigen::Vector3d::Zero();  // kinematic
@@ -108,7 +108,7 @@ struct FcStatus {
   double throttle = 0;  // collective thrust fraction
   double thr_hover = 0;
   Eigen::Quaterniond attitude_target = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d rate_target_body_rps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rate_target_body_radps = Eigen::Vector3d::Zero();
   Eigen::Vector3d pos_target_ned_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d vel_target_ned_mps = Eigen::Vector3d::Zero();
   bool precland_active = false;

@@ -15,7 +15,7 @@ namespace perch::fc {
 struct LandDetectorParams {
   double trigger_s = 1.0;
   double accel_max_mps2 = 1.0;
-  double rate_max_rps = 0.349;  // 20 °/s
+  double rate_max_radps = 0.349;  // 20 °/s
   double descent_max_mps = 1.0;
   double accel_filter_hz = 1.0;
 };
@@ -27,7 +27,7 @@ class LandDetector {
   /// `throttle_at_lower_limit`: the z controller's demand is at or below the
   /// mixer's floor. Returns landed().
   bool update(bool throttle_at_lower_limit, const Eigen::Vector3d& accel_ned_mps2,
-              const Eigen::Vector3d& rate_body_rps, double vel_down_mps, double dt_s);
+              const Eigen::Vector3d& rate_body_radps, double vel_down_mps, double dt_s);
   bool landed() const { return landed_; }
   bool maybe_landed() const { return maybe_; }
   /// Force the state (boot on the ground; takeoff).

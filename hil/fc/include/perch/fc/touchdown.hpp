@@ -19,7 +19,7 @@
 //   - r < `thrust_max_frac` (the rotors are not what holds it up);
 //   - a_down (clamped to ±2 g, low-passed at `accel_filter_hz`) <
 //     `free_accel_frac` · a_free (an impact's spike must not hold the filter);
-//   - body rates < `rate_max_rps` (a tumbling vehicle is not sitting on
+//   - body rates < `rate_max_radps` (a tumbling vehicle is not sitting on
 //     anything, whatever its accelerometer says).
 // An impact latches at once, without waiting for the sink criterion: after
 // sinking, with the rotors below hover and not rising faster than
@@ -33,7 +33,7 @@
 // rate (0.08 m/s at 0.2 m/s): on two feet, pivoting and sliding downwind, a
 // frame read 0.09–0.10 m/s for 0.7 s and slid 12 cm before it latched
 // (paper-x8 rendered, seed 1, run 9: rest 13.7 cm off, 2.7 cm with the
-// impact rule). An impact counts only under `impact_rate_max_rps`: feet
+// impact rule). An impact counts only under `impact_rate_max_radps`: feet
 // striking a beam's edge with one side spin the frame (66°/s in
 // RaisedHome.RtlOntoTheBeamsEdgeNeverSpoolsDownInTheAir, which then tips
 // off), two feet on flat ground in the paper's wind 18–36°/s.
@@ -62,10 +62,10 @@ struct TouchdownParams {
   double confirm_s = 0.1;
   double thrust_max_frac = 1.0;
   double accel_margin_mps2 = 1.0;
-  double impact_accel_mps2 = 3.0;    // latch at once on an upward deceleration this hard
-  double impact_rate_max_rps = 0.8;  // ≈ 46°/s: an edge strike spins the frame faster
+  double impact_accel_mps2 = 3.0;      // latch at once on an upward deceleration this hard
+  double impact_rate_max_radps = 0.8;  // ≈ 46°/s: an edge strike spins the frame faster
   double accel_filter_hz = 10.0;
-  double rate_max_rps = 1.5;  // ≈ 86°/s: loose, a first foot's pivot stays under it
+  double rate_max_radps = 1.5;  // ≈ 86°/s: loose, a first foot's pivot stays under it
   double release_overspeed_mps = 0.25;
   double release_fall_mps2 = 6.0;  // ≈ 0.6 g: a spooled-down vehicle in the air falls at ≈ g
   double release_fall_s = 0.02;
@@ -80,7 +80,7 @@ struct TouchdownInput {
   double accel_down_mps2 = 0;  // navigation kinematic acceleration, down
   double thrust_frac = 1;      // applied collective / hover collective
   double tilt_rad = 0;         // angle between body z and the vertical
-  double rate_rps = 0;         // body rate magnitude
+  double rate_radps = 0;       // body rate magnitude
   bool land_detector_maybe = false;
 };
 
