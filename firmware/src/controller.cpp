@@ -10,7 +10,7 @@ ControllerConfig controller_config(const ParamSet& p) {
   c.pid = pid_config(p);
   c.descent = descent_config(p);
   c.lost = lost_policy_config(p);
-  c.yaw_align = p.get_bool(ParamId::kYawAlign);
+  c.yaw_align = p.get_bool(ParamId::kYawToPad);
   c.yaw_offset_rad = p.get(ParamId::kYawOfsDeg) * (kPi / 180.0f);
   c.foot_z_m = p.get(ParamId::kFootZ);
   c.acquisition = acquisition_config(p);

@@ -32,7 +32,7 @@ const char* to_string(RejectReason r) {
 EstimatorConfig estimator_config(const ParamSet& p) {
   EstimatorConfig c;
   c.mode = static_cast<EstimatorMode>(p.get_int(ParamId::kEstMode));
-  c.lag_us = seconds_to_us(p.get(ParamId::kLagS));
+  c.lag_us = seconds_to_us(p.get(ParamId::kFixedLagS));
   c.max_latency_us = seconds_to_us(p.get(ParamId::kMaxLatS));
   c.timeout_us = seconds_to_us(p.get(ParamId::kEstTimeoutS));
   const float nd = p.get(ParamId::kAccNoise);

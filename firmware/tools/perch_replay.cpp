@@ -55,7 +55,11 @@ int main(int argc, char** argv) {
       if (eq == std::string::npos || !parse_float(kv.substr(eq + 1), &value)) {
         return usage(("--param " + kv + ": expected NAME=VALUE with a number").c_str());
       }
-      const ParamError e = pl.set_param(kv.substr(0, eq).c_str(), value);
+      const std::string name = kv.substr(0, eq);
+      if (const char* now = perch::fw::renamed_param(name.c_str())) {
+        return usage(("--param " + kv + ": renamed to " + now).c_str());
+      }
+      const ParamError e = pl.set_param(name.c_str(), value);
       if (e != ParamError::kOk) {
         return usage(("--param " + kv + ": " + perch::fw::to_string(e)).c_str());
       }

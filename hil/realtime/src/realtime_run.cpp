@@ -10,6 +10,7 @@
 #include "perch/companion/mount.hpp"
 #include "perch/fc/hosted_precland.hpp"
 #include "perch/fc/mavlink_endpoint.hpp"
+#include "perch/fw/params.hpp"
 #include "perch/hil/child_process.hpp"
 #include "perch/hil/clock.hpp"
 #include "perch/hil/closed_loop.hpp"
@@ -79,6 +80,9 @@ companion::Expected<RealtimeResult> run_realtime(const Scenario& s, const Realti
   if (const auto errors = apply_scenario_params(s, params, opt.fc); !errors.empty())
     return make_error(errors.front().to_string());
   for (const auto& [name, value] : opt.params) {
+    // A former name of the firmware library's (PLND_YAW_ALIGN is ArduCopter's own).
+    if (const char* now = fw::renamed_param(name.c_str()); now && !precland.ardupilot())
+      return make_error("parameter " + name + ": renamed to " + now);
     const fc::ParamSetResult pr = params.set(name, value);
     if (pr != fc::ParamSetResult::ok)
       return make_error("parameter " + name + " = " + std::to_string(value) + ": " +

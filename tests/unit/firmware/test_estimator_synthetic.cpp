@@ -73,7 +73,7 @@ ParamSet with_mode(EstimatorMode m) {
   return p;
 }
 
-// Default parameters (PLND_LAG_S set to the mean latency for the fixed-lag
+// Default parameters (PLND_FIXED_LAG_S set to the mean latency for the fixed-lag
 // variant); three seeds of 40 s are pooled. The pad's random walk (0.02) is
 // below the default PLND_ACC_NSE (0.07, a navigation filter's velocity error:
 // the synthetic navigation velocity is exact), so the filter is somewhat
@@ -91,7 +91,7 @@ TEST(FwEstimatorSynthetic, CaptureTimeFusionIsAsGoodAsZeroLatencyAndBeatsTheAlte
     zero.zero_latency = true;
     auto params = [&](EstimatorMode m) {
       ParamSet p = with_mode(m);
-      EXPECT_EQ(p.set(ParamId::kLagS, 0.085f), ParamError::kOk);  // the mean latency
+      EXPECT_EQ(p.set(ParamId::kFixedLagS, 0.085f), ParamError::kOk);  // the mean latency
       return p;
     };
     const RunStats ref = run(zero, params(EstimatorMode::kFull));

@@ -56,5 +56,26 @@ TEST(FwParams, FindsSixteenCharacterNamesWithoutTerminator) {
   EXPECT_FALSE(find_param("PLND_EST_MODEX", &found));
 }
 
+// The two names that read like ArduPilot's (PLND_YAW_ALIGN is its sensor yaw
+// in cdeg, PLND_LAG its sensor lag) are gone from the table, and each former
+// name leads to its replacement, which is in the table.
+TEST(FwParams, FormerNamesAreNotInTheTableAndNameTheirReplacement) {
+  ParamId found{};
+  EXPECT_FALSE(find_param("PLND_YAW_ALIGN", &found));
+  EXPECT_FALSE(find_param("PLND_LAG_S", &found));
+  EXPECT_STREQ(renamed_param("PLND_YAW_ALIGN"), "PLND_YAW_TO_PAD");
+  EXPECT_STREQ(renamed_param("PLND_LAG_S"), "PLND_FIXED_LAG_S");
+  ASSERT_TRUE(find_param("PLND_YAW_TO_PAD", &found));
+  EXPECT_EQ(found, ParamId::kYawToPad);
+  ASSERT_TRUE(find_param("PLND_FIXED_LAG_S", &found));
+  EXPECT_EQ(found, ParamId::kFixedLagS);
+  for (const ParamRename& r : kRenamedParams)
+    EXPECT_TRUE(find_param(r.new_name, &found)) << r.new_name;
+  EXPECT_EQ(renamed_param("PLND_YAW_ALIGNX"), nullptr);
+  EXPECT_EQ(renamed_param("PLND_LAG"), nullptr);
+  EXPECT_EQ(renamed_param("PLND_EST_MODE"), nullptr);
+  static_assert(renamed_param("PLND_LAG_S") != nullptr, "usable at compile time");
+}
+
 }  // namespace
 }  // namespace perch::fw

@@ -106,8 +106,8 @@ TEST(FwPerchReplay, FixtureMatchesTheCommittedExpectedOutput) {
 TEST(FwPerchReplay, EstimatorVariantsAndParametersChangeTheOutput) {
   const ProcessResult full = run(bin("perch-replay") + " --estimator full < " + kFixture);
   const ProcessResult arrival = run(bin("perch-replay") + " --estimator on-arrival < " + kFixture);
-  const ProcessResult lag =
-      run(bin("perch-replay") + " --estimator fixed-lag --param PLND_LAG_S=0.1 < " + kFixture);
+  const ProcessResult lag = run(
+      bin("perch-replay") + " --estimator fixed-lag --param PLND_FIXED_LAG_S=0.1 < " + kFixture);
   ASSERT_EQ(full.status, 0);
   ASSERT_EQ(arrival.status, 0);
   ASSERT_EQ(lag.status, 0);
@@ -140,6 +140,11 @@ TEST(FwPerchReplay, BadInputNamesTheLineAndKey) {
       << r.out;
   r = run(tool + " --estimator sideways < /dev/null 2>&1");
   EXPECT_EQ(r.status, 2);
+  // A former name is refused, naming the new one (it read like ArduPilot's).
+  r = run(tool + " --param PLND_LAG_S=0.1 < /dev/null 2>&1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("--param PLND_LAG_S=0.1: renamed to PLND_FIXED_LAG_S"), std::string::npos)
+      << r.out;
 }
 
 TEST(FwGeneratedFiles, ReadmeParameterReferenceIsInSync) {

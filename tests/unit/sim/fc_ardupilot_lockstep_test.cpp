@@ -70,6 +70,29 @@ TEST(ArduPilotLockstep, ScenarioParamsGoToTheTableThatKnowsThem) {
   EXPECT_DOUBLE_EQ(ac.params().lag_s, 0.05);
 }
 
+// perch's former PLND_YAW_ALIGN (a bool) and PLND_LAG_S are refused, naming
+// the new names, for both kinds: PLND_YAW_ALIGN is also ArduCopter's sensor
+// yaw in cdeg, and a file written for perch's switch must not set that.
+TEST(ArduPilotLockstep, FormerPerchParameterNamesAreRefusedNamingTheNewOnes) {
+  const Scenario s = scenario(
+      "vehicle: x8\nparams:\n  PLND_YAW_ALIGN: 1\n  PLND_LAG_S: 0.05\n  PLND_YAW_TO_PAD: 0\n"
+      "  PLND_FIXED_LAG_S: 0.05\n");
+  const std::vector<util::Error> errs = check_scenario_params(s);
+  ASSERT_EQ(errs.size(), 2u);
+  EXPECT_EQ(errs[0].key, "params.PLND_YAW_ALIGN");
+  EXPECT_EQ(errs[0].line, 3);
+  EXPECT_NE(errs[0].problem.find("renamed to PLND_YAW_TO_PAD"), std::string::npos)
+      << errs[0].problem;
+  EXPECT_EQ(errs[1].key, "params.PLND_LAG_S");
+  EXPECT_NE(errs[1].problem.find("renamed to PLND_FIXED_LAG_S"), std::string::npos)
+      << errs[1].problem;
+  fc::AcPrecLand ac;
+  fc::ParamStore store;
+  store.add(ac.param_source());
+  EXPECT_EQ(apply_scenario_params(s, store, FcKind::ardupilot).size(), 2u);
+  EXPECT_DOUBLE_EQ(ac.params().yaw_align_rad, 0.0);  // ArduCopter's was not set
+}
+
 // The companion's latency hold (companion/link latency_hold.hpp) in the
 // lockstep path: with L above the pipeline's latency nothing is late and the
 // FC's PLND_LAG is L; with L below it every frame is late (sent at once).

@@ -31,11 +31,12 @@ std::string all_errors(const ScenarioLoad& l) {
 // which TIMESYNC absorbs). A params: entry must be a number.
 TEST(Scenario, RemovedAndMalformedKeysAreErrors) {
   const ScenarioLoad l = load_scenario_string(
-      "vehicle: x8\ncamera:\n  clock_offset_ms: 20\nparams:\n  PLND_LAG_S: soon\n", "old.yaml");
+      "vehicle: x8\ncamera:\n  clock_offset_ms: 20\nparams:\n  PLND_FIXED_LAG_S: soon\n",
+      "old.yaml");
   EXPECT_FALSE(l.ok());
   const std::string e = all_errors(l);
   EXPECT_NE(e.find("old.yaml:3: camera.clock_offset_ms: unknown key"), std::string::npos) << e;
-  EXPECT_NE(e.find("old.yaml:5: params.PLND_LAG_S: expected a number, got 'soon'"),
+  EXPECT_NE(e.find("old.yaml:5: params.PLND_FIXED_LAG_S: expected a number, got 'soon'"),
             std::string::npos)
       << e;
 }

@@ -20,8 +20,8 @@
 // one captured before the last processed one is rejected (out of order).
 //
 // Variants (PLND_EST_MODE): full uses the capture time, falling back to
-// arrival - PLND_LAG_S when an observation has none; fixed-lag always uses
-// arrival - PLND_LAG_S; on-arrival fuses with the newest navigation sample.
+// arrival - PLND_FIXED_LAG_S when an observation has none; fixed-lag always uses
+// arrival - PLND_FIXED_LAG_S; on-arrival fuses with the newest navigation sample.
 #pragma once
 
 #include <cstddef>

@@ -65,6 +65,30 @@ const ParamInfo* param_info_at(size_t index);
 // after kParamNameMax characters (MAVLink param_id).
 bool find_param(const char* name, ParamId* out);
 
+// Former names of the table's parameters, which read like ArduPilot's
+// (whose PLND_YAW_ALIGN is the sensor's yaw in cdeg, and PLND_LAG the
+// sensor's lag): a host that meets one refuses it and names the new one.
+// Header-only, so the flight image carries none of it.
+struct ParamRename {
+  const char* old_name;
+  const char* new_name;
+};
+inline constexpr ParamRename kRenamedParams[] = {
+    {"PLND_YAW_ALIGN", "PLND_YAW_TO_PAD"},
+    {"PLND_LAG_S", "PLND_FIXED_LAG_S"},
+};
+// The name that replaced `name` (NUL-terminated), or nullptr when it is not
+// a former name.
+constexpr const char* renamed_param(const char* name) {
+  for (const ParamRename& r : kRenamedParams) {
+    size_t k = 0;
+    while (r.old_name[k] != '\0' && r.old_name[k] == name[k])
+      ++k;
+    if (r.old_name[k] == '\0' && name[k] == '\0') return r.new_name;
+  }
+  return nullptr;
+}
+
 // The current values, initialised to the defaults. Plain data: copying it is
 // how a host snapshots or restores a configuration.
 class ParamSet {

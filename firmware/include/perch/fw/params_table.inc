@@ -8,10 +8,10 @@
 // Estimator
 PERCH_FW_PARAM(kEstMode, "PLND_EST_MODE", "", kInt, 0, 0, 2,
     "Estimator variant: 0 fuses each observation at its capture time (LANDING_TARGET.time_usec), "
-    "1 at arrival minus PLND_LAG_S, 2 on arrival (no latency compensation; for comparison).")
-PERCH_FW_PARAM(kLagS, "PLND_LAG_S", "s", kFloat, 0.08f, 0.0f, 0.25f,
-    "Fixed camera-to-controller lag, used when an observation carries no capture time (or when "
-    "PLND_EST_MODE=1).")
+    "1 at arrival minus PLND_FIXED_LAG_S, 2 on arrival (no latency compensation; for comparison).")
+PERCH_FW_PARAM(kFixedLagS, "PLND_FIXED_LAG_S", "s", kFloat, 0.08f, 0.0f, 0.25f,
+    "Assumed camera-to-controller lag of the fixed-lag baseline (PLND_EST_MODE=1) and of "
+    "observations without a capture time.")
 PERCH_FW_PARAM(kMaxLatS, "PLND_MAX_LAT_S", "s", kFloat, 0.2f, 0.01f, 1.0f,
     "Observations older than this at arrival are rejected as stale.")
 PERCH_FW_PARAM(kEstTimeoutS, "PLND_EST_TO_S", "s", kFloat, 1.5f, 0.1f, 10.0f,
@@ -88,7 +88,7 @@ PERCH_FW_PARAM(kFinalSpd, "PLND_FINAL_SPD", "m/s", kFloat, 0.2f, 0.05f, 2.0f,
     "Final descent speed at touchdown, also for blind and failsafe vertical landings.")
 
 // Yaw alignment
-PERCH_FW_PARAM(kYawAlign, "PLND_YAW_ALIGN", "", kBool, 1, 0, 1,
+PERCH_FW_PARAM(kYawToPad, "PLND_YAW_TO_PAD", "", kBool, 1, 0, 1,
     "Align the vehicle's yaw with the pad (needs the observation's orientation).")
 PERCH_FW_PARAM(kYawOfsDeg, "PLND_YAW_OFS", "deg", kFloat, 0.0f, -180.0f, 180.0f,
     "Vehicle yaw relative to the pad's x axis when aligned.")

@@ -13,6 +13,7 @@
 #include "perch/fc/ac_precland.hpp"
 #include "perch/fc/mavlink_endpoint.hpp"
 #include "perch/fc/precland_host.hpp"
+#include "perch/fw/params.hpp"
 #include "perch/hil/closed_loop.hpp"
 #include "perch/hil/landing_sequence.hpp"
 #include "perch/hil/scenario_params.hpp"
@@ -109,6 +110,8 @@ RunResult run_landing(const Scenario& s, uint32_t run, const RunOptions& opt) {
     const fc::ParamSetResult set = params.set(name, value);
     if (set != fc::ParamSetResult::ok) {
       r.final_target_state = "BAD_FC_PARAM: " + name + ": " + std::string(fc::to_string(set));
+      if (const char* now = fw::renamed_param(name.c_str()); now && !ardupilot)
+        r.final_target_state += " (renamed to " + std::string(now) + ")";
       std::fprintf(stderr, "%s run %u: %s\n", s.name.c_str(), run, r.final_target_state.c_str());
       return r;
     }

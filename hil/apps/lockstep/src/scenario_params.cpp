@@ -5,6 +5,7 @@
 
 #include "perch/fc/ac_precland.hpp"
 #include "perch/fc/precland_host.hpp"
+#include "perch/fw/params.hpp"
 #include "perch/hil/scenario_setup.hpp"
 
 namespace perch::hil {
@@ -29,6 +30,13 @@ std::vector<util::Error> apply_scenario_params(const Scenario& s, fc::ParamStore
   std::vector<util::Error> errors;
   if (kind == FcKind::perch) store.set("PLND_EST_MODE", static_cast<double>(s.estimator));
   for (const ParamOverride& p : s.params) {
+    if (const char* now = fw::renamed_param(p.name.c_str())) {
+      // Refused, not mapped: a file written for the old name meant perch's
+      // parameter, and PLND_YAW_ALIGN is also ArduCopter's (the sensor's yaw, cdeg).
+      errors.push_back({s.source, p.line, "params." + p.name,
+                        std::string("renamed to ") + now + " (perch's former name)"});
+      continue;
+    }
     const fc::ParamSetResult r = store.set(p.name, p.value);
     if (r == fc::ParamSetResult::ok) continue;
     std::string problem = std::string(fc::to_string(r));

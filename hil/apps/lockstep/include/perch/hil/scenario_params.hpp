@@ -17,7 +17,10 @@ namespace perch::hil {
 /// (the firmware library's for `FcKind::perch`, stock ArduCopter's for
 /// `FcKind::ardupilot`). An entry that only the other kind's table knows is
 /// skipped (a scenario tunes both). Returns one error per entry that is
-/// unknown to both or out of range, naming file, line and key.
+/// unknown to both or out of range, naming file, line and key, and one per
+/// former name of a firmware-library parameter (fw::renamed_param), which
+/// names the new one: PLND_YAW_ALIGN, which was perch's yaw-to-pad switch
+/// and is also ArduCopter's sensor yaw, is refused for both kinds.
 std::vector<util::Error> apply_scenario_params(const Scenario& s, fc::ParamStore& store,
                                                FcKind kind = FcKind::perch);
 /// The same check against throw-away controllers of both kinds, for the
