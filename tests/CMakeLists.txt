@@ -11,8 +11,8 @@ if(PERCH_BUILD_TESTS AND PERCH_UNIT_TEST_FOLDERS)
     add_subdirectory(unit/${child})
   endforeach()
 elseif(PERCH_BUILD_TESTS)
-  perch_add_components(unit mavlink firmware geometry companion render sim mission service modal
-                       packaging)
+  perch_add_components(unit mavlink firmware geometry companion render sim fc scenarios realtime
+                       mission service structure modal packaging)
   perch_add_components(hil sim realtime mission)
   perch_add_components(fuzz mavlink loaders formats)
 endif()

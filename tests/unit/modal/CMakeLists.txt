@@ -1,9 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# Unit tests of the beam simulation (hil/structure) and the FDD analysis (companion/modal).
+# Unit tests of the FDD analysis (companion/modal), on records from the beam
+# simulation (hil/structure; its own tests are in tests/unit/structure).
 perch_add_gtest(perch_modal_tests
   SOURCES
-    beam_model_test.cpp
-    sensor_node_test.cpp
     welch_sdof_test.cpp
     record_parse_test.cpp
     stitch_test.cpp
