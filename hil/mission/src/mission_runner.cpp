@@ -198,6 +198,182 @@ void give_layout_orders(LayoutStation& station, const std::vector<Slot*>& slots,
     log << station.decisions()[i] << '\n' << std::flush;
 }
 
+// Vehicle `i`'s slot: its companion's configuration (with the calibration
+// it believes in), its logs (the previous process's, with --resume), the
+// truth it is scored against; its companion started.
+companion::Expected<std::unique_ptr<Slot>> open_slot(const WorldConfig& world_cfg,
+                                                     const MissionRunOptions& opt, uint64_t seed,
+                                                     const std::string& name, WorldVehicle& vehicle,
+                                                     size_t i,
+                                                     const companion::Calibration& calib) {
+  auto s = std::make_unique<Slot>(static_cast<uint64_t>(opt.link_latency_s * 1e6), seed, i);
+  s->name = name;
+  s->vehicle = &vehicle;
+  s->clock_offset_us = 1'000'000 * static_cast<int64_t>(i + 1) + 12'345;
+  auto cfg = companion::load_mission_companion_config(
+      opt.fleet_file, s->name, companion_calibration(calib, world_cfg.camera_error, seed, i),
+      camera_mount(s->vehicle->sim().config().airframe));
+  if (!cfg) return companion::make_error(cfg.error());
+  s->config = std::move(cfg).value();
+  s->log_path = opt.out_dir + "/" + s->name + ".jsonl";
+  int first = 0;
+  std::vector<std::string> finished_as;
+  if (opt.resume) {  // a previous process's log in out_dir: go on from it
+    const auto plan = mission::prepare_resume(s->log_path, s->config.vehicle.config);
+    if (const auto* why = std::get_if<std::string>(&plan)) return companion::make_error(*why);
+    const auto& p = std::get<mission::ResumePlan>(plan);
+    first = p.first_location;
+    finished_as = p.finished_as;
+    s->outcome.resume = mission::describe(p, s->config.vehicle.config);
+  }
+  if (!s->jsonl.open(s->log_path, !opt.resume))
+    return companion::make_error(s->log_path + ": cannot write the mission log");
+  if (opt.console) {
+    s->console = opt.console;
+  } else {
+    s->console_file.open(opt.out_dir + "/" + s->name + ".console.txt",
+                         opt.resume ? std::ios::app : std::ios::trunc);
+    s->console = &s->console_file;
+  }
+  if (opt.frame_log) {
+    const std::string path = opt.out_dir + "/" + s->name + ".frames.jsonl";
+    s->frames_file.open(path);
+    if (!s->frames_file) return companion::make_error(path + ": cannot write the frame log");
+  }
+  s->outcome.name = s->name;
+  s->outcome.focal_error_pct = (s->config.calib.fx_px / calib.fx_px - 1.0) * 100.0;
+  s->outcome.centre_error_px =
+      std::hypot(s->config.calib.cx_px - calib.cx_px, s->config.calib.cy_px - calib.cy_px);
+  for (const mission::Location& l : s->config.vehicle.config.locations) {
+    LocationTruth lt;
+    lt.name = l.name;
+    lt.action = mission::to_string(l.action);
+    s->outcome.locations.push_back(lt);
+  }
+  s->outcome.battery_start_pct = s->vehicle->sim().sensors().battery.remaining * 100;
+  if (auto st = start_companion(*s, first, finished_as); !st)
+    return companion::make_error(st.error());
+  return s;
+}
+
+// --restart: the companion's process dies at kill_us (its lines go quiet),
+// and a new one starts down_s later at the first unfinished location of its log.
+companion::Status restart_if_due(const MissionRunOptions::Restart& restart, Slot& s, uint64_t now) {
+  if (restart.after_event.empty() && !s.kill_us && s.outcome.restarts == 0)
+    s.kill_us = static_cast<uint64_t>(restart.at_s * 1e6);
+  if (s.companion && s.kill_us && !s.restart_due_us && now >= *s.kill_us) {
+    s.companion.reset();  // the process dies: its lines go quiet
+    s.jsonl.close();
+    s.up.clear();
+    s.frames.clear();
+    s.restart_due_us = now + static_cast<uint64_t>(restart.down_s * 1e6);
+  }
+  if (!s.companion && s.restart_due_us && now >= *s.restart_due_us) {
+    const auto plan = mission::prepare_resume(s.log_path, s.config.vehicle.config);
+    if (const auto* why = std::get_if<std::string>(&plan)) return companion::make_error(*why);
+    const auto& p = std::get<mission::ResumePlan>(plan);
+    s.outcome.resume = mission::describe(p, s.config.vehicle.config);
+    if (!s.jsonl.open(s.log_path, false))
+      return companion::make_error(s.log_path + ": cannot write the mission log");
+    if (auto st = start_companion(s, p.first_location, p.finished_as); !st)
+      return companion::make_error(st.error());
+    ++s.outcome.restarts;
+  }
+  return companion::ok_status();
+}
+
+// The companion's share of a tick: the FC's bytes, the frames due, and on
+// its own period its tick, with its events passed to the other companions
+// (and arming a --restart that waits for one of them).
+void feed_companion(const MissionRunOptions& opt, const std::vector<Slot*>& slots, Slot& s,
+                    const std::vector<uint8_t>& rx, uint64_t now, bool companion_tick) {
+  const int64_t cnow = s.companion_now(now);
+  if (!rx.empty()) s.companion->on_fc_bytes(rx.data(), rx.size(), cnow);
+  DelayedFrame f;
+  while (s.frames.pop_due(now, &f))
+    s.up.push(now, s.companion->on_frame(f.gray, s.companion_now(f.capture_us), cnow));
+  if (!companion_tick) return;
+  s.up.push(now, s.companion->tick(cnow));
+  for (const std::string& e : s.companion->take_events()) {
+    for (Slot* other : slots)
+      if (other != &s && other->companion) other->companion->on_event(e);
+    if (opt.restart && opt.restart->vehicle == s.name && !s.kill_us &&
+        !opt.restart->after_event.empty() && e == s.name + " " + opt.restart->after_event)
+      s.kill_us = now + static_cast<uint64_t>(opt.restart->at_s * 1e6);
+  }
+}
+
+// The camera of vehicle `vi`: at each capture instant the companion wants a
+// frame, one rendered now and due after the camera's latency.
+void capture_frame(const render::Renderer& renderer, const MissionWorld& world, size_t vi,
+                   const Scenario& cond, uint64_t frame_period_us, uint64_t seed, Slot& s,
+                   uint64_t now, uint64_t* frames_rendered) {
+  if (now < s.next_capture_us) return;
+  s.next_capture_us = now + frame_period_us;
+  if (!s.companion->wants_frame(s.companion_now(now))) return;
+  const Eigen::Isometry3d cam = render::camera_pose(s.vehicle->site_from_body(), s.config.mount);
+  DelayedFrame df;
+  df.capture_us = now;
+  df.gray = renderer.render(world.scene_for(vi, cam), cam, render::Imaging{},
+                            seed * 7919ULL + s.frame_index++);
+  const double lat_s = std::max(0.005, cond.camera.latency_mean_ms * 1e-3 +
+                                           cond.camera.latency_std_ms * 1e-3 * s.rng.normal());
+  df.due_us = now + static_cast<uint64_t>(lat_s * 1e6);
+  s.frames.push(std::move(df));
+  ++*frames_rendered;
+}
+
+// Why the run stops as a hang (the simulated-time or the wall-clock
+// limit), or empty.
+std::string hang_reason(const MissionRunOptions& opt, uint64_t now, uint32_t tick_us,
+                        std::chrono::steady_clock::time_point wall_t0) {
+  if (now >= static_cast<uint64_t>(opt.sim_limit_s * 1e6))
+    return "simulated-time limit " + std::to_string(opt.sim_limit_s) + " s";
+  if (opt.wall_limit_s > 0 && (now & 0x3FFFF) < tick_us) {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_t0).count();
+    if (wall > opt.wall_limit_s)
+      return "wall-clock limit " + std::to_string(opt.wall_limit_s) + " s";
+  }
+  return "";
+}
+
+// A vehicle's outcome at rest: the flight controller's counters, and the
+// companion's summary joined with the truth of each location.
+void record_outcome(const MissionWorld& world, Slot& s, MissionRunResult& result) {
+  VehicleOutcome& o = s.outcome;
+  o.at_rest = s.vehicle->resting();
+  record_fc_precland(*s.vehicle, o);
+  o.battery_end_pct = s.vehicle->sim().sensors().battery.remaining * 100;
+  if (!s.companion) return;
+  std::vector<std::optional<float>> errors;
+  for (const LocationTruth& lt : o.locations)
+    errors.push_back(lt.landing_error_m
+                         ? std::optional<float>(static_cast<float>(*lt.landing_error_m))
+                         : std::nullopt);
+  o.summary = s.companion->finish(s.companion_now(world.time_us()), errors);
+  o.finished = s.companion->finished();
+  o.final_state = o.summary.final_state;
+  o.abort_reason = o.summary.abort_reason;
+  o.duration_s = o.summary.duration_s;
+  for (size_t k = 0; k < o.locations.size() && k < o.summary.locations.size(); ++k) {
+    const mission::LocationSummary& ls = o.summary.locations[k];
+    LocationTruth& lt = o.locations[k];
+    lt.result = ls.result;
+    lt.reason = ls.reason;
+    lt.landing_attempts = ls.landing_attempts;
+    lt.time_to_land_s = ls.time_to_land_s;
+    lt.time_on_location_s = ls.time_on_location_s;
+    lt.battery_used_pct = ls.battery_used_pct;
+    if (ls.result != "landed") {
+      lt.landing_error_m.reset();
+      lt.landing_error_n_m.reset();
+      lt.landing_error_e_m.reset();
+    }
+  }
+  result.vehicles.push_back(o);
+}
+
 }  // namespace
 
 void record_fc_precland(const WorldVehicle& v, VehicleOutcome& o) {
@@ -249,57 +425,10 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
   std::vector<std::unique_ptr<Slot>> slots;
   std::vector<Slot*> slot_ptrs;
   for (size_t i = 0; i < specs.size(); ++i) {
-    auto s =
-        std::make_unique<Slot>(static_cast<uint64_t>(opt.link_latency_s * 1e6), result.seed, i);
-    s->name = specs[i].name;
-    s->vehicle = &world.vehicle(i);
-    s->clock_offset_us = 1'000'000 * static_cast<int64_t>(i + 1) + 12'345;
-    auto cfg = companion::load_mission_companion_config(
-        opt.fleet_file, s->name,
-        companion_calibration(*calib, world_cfg.camera_error, result.seed, i),
-        camera_mount(s->vehicle->sim().config().airframe));
-    if (!cfg) return companion::make_error(cfg.error());
-    s->config = std::move(cfg).value();
-    s->log_path = opt.out_dir + "/" + s->name + ".jsonl";
-    int first = 0;
-    std::vector<std::string> finished_as;
-    if (opt.resume) {  // a previous process's log in out_dir: go on from it
-      const auto plan = mission::prepare_resume(s->log_path, s->config.vehicle.config);
-      if (const auto* why = std::get_if<std::string>(&plan)) return companion::make_error(*why);
-      const auto& p = std::get<mission::ResumePlan>(plan);
-      first = p.first_location;
-      finished_as = p.finished_as;
-      s->outcome.resume = mission::describe(p, s->config.vehicle.config);
-    }
-    if (!s->jsonl.open(s->log_path, !opt.resume))
-      return companion::make_error(s->log_path + ": cannot write the mission log");
-    if (opt.console) {
-      s->console = opt.console;
-    } else {
-      s->console_file.open(opt.out_dir + "/" + s->name + ".console.txt",
-                           opt.resume ? std::ios::app : std::ios::trunc);
-      s->console = &s->console_file;
-    }
-    if (opt.frame_log) {
-      const std::string path = opt.out_dir + "/" + s->name + ".frames.jsonl";
-      s->frames_file.open(path);
-      if (!s->frames_file) return companion::make_error(path + ": cannot write the frame log");
-    }
-    s->outcome.name = s->name;
-    s->outcome.focal_error_pct = (s->config.calib.fx_px / calib->fx_px - 1.0) * 100.0;
-    s->outcome.centre_error_px =
-        std::hypot(s->config.calib.cx_px - calib->cx_px, s->config.calib.cy_px - calib->cy_px);
-    for (const mission::Location& l : s->config.vehicle.config.locations) {
-      LocationTruth lt;
-      lt.name = l.name;
-      lt.action = mission::to_string(l.action);
-      s->outcome.locations.push_back(lt);
-    }
-    s->outcome.battery_start_pct = s->vehicle->sim().sensors().battery.remaining * 100;
-    if (auto st = start_companion(*s, first, finished_as); !st)
-      return companion::make_error(st.error());
-    slot_ptrs.push_back(s.get());
-    slots.push_back(std::move(s));
+    auto s = open_slot(world_cfg, opt, result.seed, specs[i].name, world.vehicle(i), i, *calib);
+    if (!s) return companion::make_error(s.error());
+    slot_ptrs.push_back(s->get());
+    slots.push_back(std::move(s).value());
   }
 
   std::optional<LayoutStation> station;
@@ -313,7 +442,6 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
   csv << "time_s,vehicle,n_m,e_m,d_m,yaw_deg,mode,armed,state,location,battery_pct,feet\n";
   const uint64_t csv_every_us = static_cast<uint64_t>(1e6 / opt.csv_rate_hz);
   uint64_t next_csv_us = 0, next_progress_us = 0, next_companion_us = 0;
-  const uint64_t sim_limit_us = static_cast<uint64_t>(opt.sim_limit_s * 1e6);
 
   auto all_finished = [&] {
     for (const Slot* s : slot_ptrs)
@@ -323,19 +451,10 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
 
   while (!all_finished()) {
     const uint64_t now = world.time_us();
-    if (now >= sim_limit_us) {
+    result.hang_reason = hang_reason(opt, now, world.tick_us(), wall_t0);
+    if (!result.hang_reason.empty()) {
       result.hang = true;
-      result.hang_reason = "simulated-time limit " + std::to_string(opt.sim_limit_s) + " s";
       break;
-    }
-    if (opt.wall_limit_s > 0 && (now & 0x3FFFF) < world.tick_us()) {
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_t0).count();
-      if (wall > opt.wall_limit_s) {
-        result.hang = true;
-        result.hang_reason = "wall-clock limit " + std::to_string(opt.wall_limit_s) + " s";
-        break;
-      }
     }
     const bool companion_tick = now >= next_companion_us;
     if (companion_tick) next_companion_us = now + static_cast<uint64_t>(opt.companion_period_us);
@@ -344,63 +463,13 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
       Slot* s = slot_ptrs[vi];
       s->vehicle->receive(s->up.take_due(now), now);
       const std::vector<uint8_t> rx = s->down.take_due(now);
-
-      if (opt.restart && opt.restart->vehicle == s->name) {
-        if (opt.restart->after_event.empty() && !s->kill_us && s->outcome.restarts == 0)
-          s->kill_us = static_cast<uint64_t>(opt.restart->at_s * 1e6);
-        if (s->companion && s->kill_us && !s->restart_due_us && now >= *s->kill_us) {
-          s->companion.reset();  // the process dies: its lines go quiet
-          s->jsonl.close();
-          s->up.clear();
-          s->frames.clear();
-          s->restart_due_us = now + static_cast<uint64_t>(opt.restart->down_s * 1e6);
-        }
-        if (!s->companion && s->restart_due_us && now >= *s->restart_due_us) {
-          const auto plan = mission::prepare_resume(s->log_path, s->config.vehicle.config);
-          if (const auto* why = std::get_if<std::string>(&plan)) return companion::make_error(*why);
-          const auto& p = std::get<mission::ResumePlan>(plan);
-          s->outcome.resume = mission::describe(p, s->config.vehicle.config);
-          if (!s->jsonl.open(s->log_path, false))
-            return companion::make_error(s->log_path + ": cannot write the mission log");
-          if (auto st = start_companion(*s, p.first_location, p.finished_as); !st)
-            return companion::make_error(st.error());
-          ++s->outcome.restarts;
-        }
-      }
+      if (opt.restart && opt.restart->vehicle == s->name)
+        if (auto st = restart_if_due(*opt.restart, *s, now); !st)
+          return companion::make_error(st.error());
       if (!s->companion) continue;
-
-      const int64_t cnow = s->companion_now(now);
-      if (!rx.empty()) s->companion->on_fc_bytes(rx.data(), rx.size(), cnow);
-      DelayedFrame f;
-      while (s->frames.pop_due(now, &f))
-        s->up.push(now, s->companion->on_frame(f.gray, s->companion_now(f.capture_us), cnow));
-      if (companion_tick) {
-        s->up.push(now, s->companion->tick(cnow));
-        for (const std::string& e : s->companion->take_events()) {
-          for (Slot* other : slot_ptrs)
-            if (other != s && other->companion) other->companion->on_event(e);
-          if (opt.restart && opt.restart->vehicle == s->name && !s->kill_us &&
-              !opt.restart->after_event.empty() && e == s->name + " " + opt.restart->after_event)
-            s->kill_us = now + static_cast<uint64_t>(opt.restart->at_s * 1e6);
-        }
-      }
-      if (now >= s->next_capture_us) {
-        s->next_capture_us = now + frame_period_us;
-        if (s->companion->wants_frame(cnow)) {
-          const Eigen::Isometry3d cam =
-              render::camera_pose(s->vehicle->site_from_body(), s->config.mount);
-          DelayedFrame df;
-          df.capture_us = now;
-          df.gray = renderer.render(world.scene_for(vi, cam), cam, render::Imaging{},
-                                    result.seed * 7919ULL + s->frame_index++);
-          const double lat_s =
-              std::max(0.005, cond.camera.latency_mean_ms * 1e-3 +
-                                  cond.camera.latency_std_ms * 1e-3 * s->rng.normal());
-          df.due_us = now + static_cast<uint64_t>(lat_s * 1e6);
-          s->frames.push(std::move(df));
-          ++result.frames_rendered;
-        }
-      }
+      feed_companion(opt, slot_ptrs, *s, rx, now, companion_tick);
+      capture_frame(renderer, world, vi, cond, frame_period_us, result.seed, *s, now,
+                    &result.frames_rendered);
       if (companion_tick) {
         track_landing(world, *s);
         track_registrations(world, slot_ptrs, *s);
@@ -438,39 +507,8 @@ companion::Expected<MissionRunResult> run_mission(const WorldConfig& world_cfg,
     for (Slot* s : slot_ptrs)
       if (s->companion) track_landing(world, *s);
   }
-  for (Slot* s : slot_ptrs) {
-    VehicleOutcome& o = s->outcome;
-    o.at_rest = s->vehicle->resting();
-    record_fc_precland(*s->vehicle, o);
-    o.battery_end_pct = s->vehicle->sim().sensors().battery.remaining * 100;
-    if (!s->companion) continue;
-    std::vector<std::optional<float>> errors;
-    for (const LocationTruth& lt : o.locations)
-      errors.push_back(lt.landing_error_m
-                           ? std::optional<float>(static_cast<float>(*lt.landing_error_m))
-                           : std::nullopt);
-    o.summary = s->companion->finish(s->companion_now(world.time_us()), errors);
-    o.finished = s->companion->finished();
-    o.final_state = o.summary.final_state;
-    o.abort_reason = o.summary.abort_reason;
-    o.duration_s = o.summary.duration_s;
-    for (size_t k = 0; k < o.locations.size() && k < o.summary.locations.size(); ++k) {
-      const mission::LocationSummary& ls = o.summary.locations[k];
-      LocationTruth& lt = o.locations[k];
-      lt.result = ls.result;
-      lt.reason = ls.reason;
-      lt.landing_attempts = ls.landing_attempts;
-      lt.time_to_land_s = ls.time_to_land_s;
-      lt.time_on_location_s = ls.time_on_location_s;
-      lt.battery_used_pct = ls.battery_used_pct;
-      if (ls.result != "landed") {
-        lt.landing_error_m.reset();
-        lt.landing_error_n_m.reset();
-        lt.landing_error_e_m.reset();
-      }
-    }
-    result.vehicles.push_back(o);
-  }
+  for (Slot* s : slot_ptrs)
+    record_outcome(world, *s, result);
   if (station) {
     result.layout_decisions = station->decisions();
     result.layout_identification = station->final_identification();
