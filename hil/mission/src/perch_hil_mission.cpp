@@ -146,9 +146,8 @@ perch::companion::Status read_runs(const std::vector<std::string>& dirs, const f
   return perch::companion::ok_status();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The command line.
+struct Args {
   std::string mission_file, world_file, out_dir = "/tmp/perch-mission";
   unsigned runs = 1, jobs = 1, first_run = 0;
   double seed = 1;
@@ -156,6 +155,50 @@ int main(int argc, char** argv) {
   bool realtime = false;
   std::vector<std::string> report_dirs;
   MissionRunOptions base;
+};
+
+// --restart VEHICLE[@EVENT]:AT_S[:DOWN_S], e.g. uav1@left L1:3:2.
+bool parse_restart(std::string v, MissionRunOptions::Restart* out) {
+  MissionRunOptions::Restart r;
+  const size_t at_sign = v.find('@');
+  if (at_sign != std::string::npos) {
+    const size_t colon = v.find(':', at_sign);
+    r.after_event = v.substr(at_sign + 1, colon == std::string::npos ? colon : colon - at_sign - 1);
+    v.erase(at_sign, colon == std::string::npos ? colon : colon - at_sign);
+  }
+  const size_t c1 = v.find(':');
+  const size_t c2 = c1 == std::string::npos ? c1 : v.find(':', c1 + 1);
+  double at = 0, down = r.down_s;
+  if (c1 == std::string::npos || c1 == 0 ||
+      !parse_number(v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1),
+                    &at) ||
+      (c2 != std::string::npos && !parse_number(v.substr(c2 + 1), &down)) || at < 0 || down < 0)
+    return false;
+  r.vehicle = v.substr(0, c1);
+  r.at_s = at;
+  r.down_s = down;
+  *out = r;
+  return true;
+}
+
+// --layout-modes 1,2: whole modes 1..20; false on anything else.
+bool parse_layout_modes(const std::string& v, std::vector<int>* modes) {
+  modes->clear();
+  std::stringstream ss(v);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) {
+    double m = 0;
+    if (!parse_number(cell, &m) || m < 1 || m > 20 || m != std::floor(m)) return false;
+    modes->push_back(static_cast<int>(m));
+  }
+  return true;
+}
+
+// Fills `args`; -1 to go on, else the exit status (a bad value of a numeric
+// option exits with 2 at once).
+int parse_args(int argc, char** argv, Args* args) {
+  Args& g = *args;
+  MissionRunOptions& base = g.base;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -177,19 +220,19 @@ int main(int argc, char** argv) {
     };
     if (a == "--help" || a == "-h") return usage(nullptr);
     if (a == "--mission") {
-      mission_file = value();
+      g.mission_file = value();
     } else if (a == "--world") {
-      world_file = value();
+      g.world_file = value();
     } else if (a == "--runs") {
-      runs = static_cast<unsigned>(number(1, 100000));
+      g.runs = static_cast<unsigned>(number(1, 100000));
     } else if (a == "--first-run") {
-      first_run = static_cast<unsigned>(number(0, 100000));
+      g.first_run = static_cast<unsigned>(number(0, 100000));
     } else if (a == "--seed") {
-      seed = number(0, 1e15);
+      g.seed = number(0, 1e15);
     } else if (a == "--jobs") {
-      jobs = static_cast<unsigned>(number(1, 64));
+      g.jobs = static_cast<unsigned>(number(1, 64));
     } else if (a == "--out") {
-      out_dir = value();
+      g.out_dir = value();
     } else if (a == "--sim-limit-s") {
       base.sim_limit_s = number(1, 1e6);
     } else if (a == "--wall-limit-s") {
@@ -197,9 +240,9 @@ int main(int argc, char** argv) {
     } else if (a == "--supersample") {
       base.supersample = static_cast<int>(number(1, 4));
     } else if (a == "--report") {
-      report_dirs.push_back(value());
+      g.report_dirs.push_back(value());
     } else if (a == "--realtime") {
-      realtime = true;
+      g.realtime = true;
     } else if (a == "--fc") {
       const auto kind = fc_kind_from_string(value());
       if (!kind) return usage("--fc wants perch or ardupilot");
@@ -210,17 +253,10 @@ int main(int argc, char** argv) {
       base.resume = true;
     } else if (a == "--layout-modes") {
       const std::string v = value();
-      base.layout.target_modes.clear();
-      std::stringstream ss(v);
-      std::string cell;
-      while (std::getline(ss, cell, ',')) {
-        double m = 0;
-        if (!parse_number(cell, &m) || m < 1 || m > 20 || m != std::floor(m)) {
-          std::fprintf(stderr, "perch-hil-mission: --layout-modes: '%s' is not a list of modes\n",
-                       v.c_str());
-          return 2;
-        }
-        base.layout.target_modes.push_back(static_cast<int>(m));
+      if (!parse_layout_modes(v, &base.layout.target_modes)) {
+        std::fprintf(stderr, "perch-hil-mission: --layout-modes: '%s' is not a list of modes\n",
+                     v.c_str());
+        return 2;
       }
       if (base.layout.target_modes.empty()) return usage("--layout-modes: no mode");
     } else if (a == "--layout-record-s") {
@@ -228,66 +264,33 @@ int main(int argc, char** argv) {
     } else if (a == "--layout-segment") {
       base.layout.segment_length = static_cast<int>(number(64, 65536));
     } else if (a == "--no-plots") {
-      plots = false;
+      g.plots = false;
     } else if (a == "--restart") {
-      std::string v = value();
       MissionRunOptions::Restart r;
-      // VEHICLE[@EVENT]:AT_S[:DOWN_S], e.g. uav1@left L1:3:2
-      const size_t at_sign = v.find('@');
-      if (at_sign != std::string::npos) {
-        const size_t colon = v.find(':', at_sign);
-        r.after_event =
-            v.substr(at_sign + 1, colon == std::string::npos ? colon : colon - at_sign - 1);
-        v.erase(at_sign, colon == std::string::npos ? colon : colon - at_sign);
-      }
-      const size_t c1 = v.find(':');
-      const size_t c2 = c1 == std::string::npos ? c1 : v.find(':', c1 + 1);
-      double at = 0, down = r.down_s;
-      if (c1 == std::string::npos || c1 == 0 ||
-          !parse_number(v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1),
-                        &at) ||
-          (c2 != std::string::npos && !parse_number(v.substr(c2 + 1), &down)) || at < 0 || down < 0)
+      if (!parse_restart(value(), &r))
         return usage("--restart: expected VEHICLE[@EVENT]:AT_S[:DOWN_S], e.g. 'uav1@left L1:3:2'");
-      r.vehicle = v.substr(0, c1);
-      r.at_s = at;
-      r.down_s = down;
       base.restart = r;
     } else {
       return usage(("unknown argument '" + a + "'").c_str());
     }
   }
-  if (mission_file.empty()) return usage("--mission FILE is required");
-  if (realtime && base.resume) return usage("--resume is for lockstep runs");
-  if (realtime && (jobs > 1 || base.restart))
+  if (g.mission_file.empty()) return usage("--mission FILE is required");
+  if (g.realtime && base.resume) return usage("--resume is for lockstep runs");
+  if (g.realtime && (g.jobs > 1 || base.restart))
     return usage("--realtime runs one job and no --restart (kill the companion yourself)");
-  if (world_file.empty())
-    world_file = (fs::path(mission_file).parent_path() / "beam-world.yaml").string();
-  const auto world = load_world_file(world_file);
-  if (!world) {
-    std::fprintf(stderr, "%s\n", world.error().c_str());
-    return 2;
-  }
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "perch-hil-mission: cannot create %s: %s\n", out_dir.c_str(),
-                 ec.message().c_str());
-    return 2;
-  }
-  const std::string name = fs::path(mission_file).stem().string();
+  if (g.world_file.empty())
+    g.world_file = (fs::path(g.mission_file).parent_path() / "beam-world.yaml").string();
+  return -1;
+}
 
-  std::vector<MissionRunResult> results;
-  if (!report_dirs.empty()) {
-    if (auto st = read_runs(report_dirs, fs::path(out_dir), &results); !st) {
-      std::fprintf(stderr, "perch-hil-mission: %s\n", st.error().c_str());
-      return 2;
-    }
-    runs = static_cast<unsigned>(results.size());
-    return report(name, mission_file, world_file, *world, static_cast<uint64_t>(seed), jobs,
-                  results, out_dir, plots);
-  }
-  results.resize(runs);
-  std::vector<std::string> errors(runs);
+// Flies the runs on `jobs` threads, each into out_dir/run_NNN (truth.json,
+// modal_positions.jsonl), with a progress bar on stderr; a run's error in
+// `errors`.
+void fly_runs(const Args& g, const WorldConfig& world, const std::string& name,
+              std::vector<MissionRunResult>* results, std::vector<std::string>* errors) {
+  const unsigned runs = g.runs, first_run = g.first_run;
+  results->resize(runs);
+  errors->assign(runs, "");
   std::atomic<unsigned> next{0}, done{0}, hangs{0};
   std::mutex io;
   std::string last_state;
@@ -302,16 +305,17 @@ int main(int argc, char** argv) {
     std::fflush(stderr);
   };
   auto worker = [&] {
+    std::error_code ec;
     for (unsigned i = next++; i < runs; i = next++) {
       char dir[32];
       std::snprintf(dir, sizeof dir, "run_%03u", first_run + i);
-      const fs::path run_dir = fs::path(out_dir) / dir;
+      const fs::path run_dir = fs::path(g.out_dir) / dir;
       fs::create_directories(run_dir, ec);
-      MissionRunOptions opt = base;
-      opt.fleet_file = mission_file;
+      MissionRunOptions opt = g.base;
+      opt.fleet_file = g.mission_file;
       opt.out_dir = run_dir.string();
       opt.run = first_run + i;
-      opt.seed = static_cast<uint64_t>(seed);
+      opt.seed = static_cast<uint64_t>(g.seed);
       opt.progress = [&, i](const MissionRunOptions::Progress& p) {
         std::lock_guard<std::mutex> lock(io);
         char head[48];
@@ -324,28 +328,29 @@ int main(int argc, char** argv) {
         last_print = now;
         progress();
       };
-      auto r = realtime
+      auto r = g.realtime
                    ? run_mission_realtime(
-                         *world, opt, {(self_dir() / "perch-companion").string(), opt.supersample})
-                   : run_mission(*world, opt);
+                         world, opt, {(self_dir() / "perch-companion").string(), opt.supersample})
+                   : run_mission(world, opt);
       if (!r) {
-        errors[i] = r.error();
+        (*errors)[i] = r.error();
         ++done;
         continue;
       }
-      results[i] = std::move(r).value();
-      for (const VehicleOutcome& v : results[i].vehicles) {
+      MissionRunResult& result = (*results)[i];
+      result = std::move(r).value();
+      for (const VehicleOutcome& v : result.vehicles) {
         if (v.resume.empty()) continue;
         std::lock_guard<std::mutex> lock(io);
         std::fprintf(stderr, "\nrun %u %s: %s\n", first_run + i, v.name.c_str(), v.resume.c_str());
       }
       {
         std::ofstream f(run_dir / "truth.json");
-        f << to_json(results[i]).dump(2) << '\n';
+        f << to_json(result).dump(2) << '\n';
         std::ofstream m(run_dir / "modal_positions.jsonl");
-        write_modal_positions(*world, results[i], m);
+        write_modal_positions(world, result, m);
       }
-      if (results[i].hang) ++hangs;
+      if (result.hang) ++hangs;
       ++done;
       std::lock_guard<std::mutex> lock(io);
       progress();
@@ -353,11 +358,44 @@ int main(int argc, char** argv) {
   };
   progress();
   std::vector<std::thread> pool;
-  for (unsigned j = 0; j < std::min(jobs, runs); ++j)
+  for (unsigned j = 0; j < std::min(g.jobs, runs); ++j)
     pool.emplace_back(worker);
   for (std::thread& t : pool)
     t.join();
   std::fprintf(stderr, "\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args g;
+  if (const int status = parse_args(argc, argv, &g); status >= 0) return status;
+  const auto world = load_world_file(g.world_file);
+  if (!world) {
+    std::fprintf(stderr, "%s\n", world.error().c_str());
+    return 2;
+  }
+  std::error_code ec;
+  fs::create_directories(g.out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "perch-hil-mission: cannot create %s: %s\n", g.out_dir.c_str(),
+                 ec.message().c_str());
+    return 2;
+  }
+  const std::string name = fs::path(g.mission_file).stem().string();
+  const uint64_t seed = static_cast<uint64_t>(g.seed);
+
+  std::vector<MissionRunResult> results;
+  if (!g.report_dirs.empty()) {
+    if (auto st = read_runs(g.report_dirs, fs::path(g.out_dir), &results); !st) {
+      std::fprintf(stderr, "perch-hil-mission: %s\n", st.error().c_str());
+      return 2;
+    }
+    return report(name, g.mission_file, g.world_file, *world, seed, g.jobs, results, g.out_dir,
+                  g.plots);
+  }
+  std::vector<std::string> errors;
+  fly_runs(g, *world, name, &results, &errors);
   for (const std::string& e : errors) {
     if (!e.empty()) {
       std::fprintf(stderr, "%s\n", e.c_str());
@@ -365,8 +403,8 @@ int main(int argc, char** argv) {
     }
   }
   for (size_t i = 0; i < results.size(); ++i)
-    print_layout(first_run + static_cast<unsigned>(i), results[i]);
+    print_layout(g.first_run + static_cast<unsigned>(i), results[i]);
 
-  return report(name, mission_file, world_file, *world, static_cast<uint64_t>(seed), jobs, results,
-                out_dir, plots);
+  return report(name, g.mission_file, g.world_file, *world, seed, g.jobs, results, g.out_dir,
+                g.plots);
 }
