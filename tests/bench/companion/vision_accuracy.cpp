@@ -32,16 +32,6 @@ struct Setup {
   render::Renderer renderer{calib};
 };
 
-Eigen::Quaterniond noisy(const Eigen::Matrix3d& r, std::mt19937_64& rng, double sigma_rad) {
-  std::normal_distribution<double> n(0.0, sigma_rad);
-  // One draw per statement, last component first: the order in which a call's
-  // arguments are evaluated is unspecified (GCC takes them right to left on
-  // x86-64, left to right on aarch64), and this is x86-64's order.
-  const double ez = n(rng), ey = n(rng), ex = n(rng);
-  const Eigen::Vector3d e(ex, ey, ez);
-  return Eigen::Quaterniond(r * Eigen::AngleAxisd(e.norm(), e.normalized()).toRotationMatrix());
-}
-
 double pct(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -74,7 +64,8 @@ int main(int argc, char** argv) {
       companion::PipelineConfig cfg;
       if (std::getenv("PERCH_NO_REFINE")) cfg.detector.corner_refine.max_side_px = 0.0;
       auto p = companion::Pipeline::create(s.calib, s.pad, s.mount, cfg);
-      const auto r = p->process(f, 0, noisy(v.world_from_body.linear(), rng, 0.5 * M_PI / 180));
+      const auto r = p->process(
+          f, 0, testing::noisy_attitude(v.world_from_body.linear(), rng, 0.5 * M_PI / 180));
       const double dist = v.landing_point_camera_m.norm();
       dist_sum += dist;
       if (!r.ok() && std::getenv("PERCH_ACCURACY_VERBOSE")) {
@@ -138,7 +129,7 @@ int main(int argc, char** argv) {
                                           render::Imaging{}, rng());
       auto p = companion::Pipeline::create(s.calib, s.pad, s.mount, {});
       std::optional<Eigen::Quaterniond> att;
-      if (hint) att = noisy(v.world_from_body.linear(), rng, 0.5 * M_PI / 180);
+      if (hint) att = testing::noisy_attitude(v.world_from_body.linear(), rng, 0.5 * M_PI / 180);
       const auto r = p->process(f, 0, att);
       const bool amb = r.status == companion::FrameStatus::kAmbiguous;
       if (!r.ok() && !amb) continue;

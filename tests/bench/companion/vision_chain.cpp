@@ -35,16 +35,6 @@ using namespace perch;
 
 namespace {
 
-Eigen::Quaterniond noisy(const Eigen::Matrix3d& r, std::mt19937_64& rng, double sigma_rad) {
-  std::normal_distribution<double> n(0.0, sigma_rad);
-  // One draw per statement, last component first: the order in which a call's
-  // arguments are evaluated is unspecified (GCC takes them right to left on
-  // x86-64, left to right on aarch64), and this is x86-64's order.
-  const double ez = n(rng), ey = n(rng), ex = n(rng);
-  const Eigen::Vector3d e(ex, ey, ez);
-  return Eigen::Quaterniond(r * Eigen::AngleAxisd(e.norm(), e.normalized()).toRotationMatrix());
-}
-
 double pct(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -131,7 +121,8 @@ void run_profile(testing::DefaultPad& s, const testing::Degradation& d, int per_
                                             testing::linear_sharp_imaging(), rng());
       const cv::Mat f = testing::degrade(lin, d, rng);
       p.reset();
-      const auto r = p.process(f, 0, noisy(v.world_from_body.linear(), rng, 0.5 * M_PI / 180));
+      const auto r = p.process(
+          f, 0, testing::noisy_attitude(v.world_from_body.linear(), rng, 0.5 * M_PI / 180));
       const double dist = v.landing_point_camera_m.norm();
       dist_sum += dist;
       const bool whole = whole_tag_in_view(s, v);
@@ -170,7 +161,8 @@ void run_profile(testing::DefaultPad& s, const testing::Degradation& d, int per_
                                           testing::linear_sharp_imaging(), rng());
     const cv::Mat f = testing::degrade(lin, d, rng);
     p.reset();
-    const auto r = p.process(f, 0, noisy(v.world_from_body.linear(), rng, 0.5 * M_PI / 180));
+    const auto r =
+        p.process(f, 0, testing::noisy_attitude(v.world_from_body.linear(), rng, 0.5 * M_PI / 180));
     const bool seen = std::any_of(r.detections.begin(), r.detections.end(),
                                   [](const auto& t) { return t.id == 0; });
     sum.far_seen += seen;

@@ -38,13 +38,6 @@ using namespace perch;
 
 namespace {
 
-Eigen::Quaterniond noisy(const Eigen::Matrix3d& r, std::mt19937_64& rng, double sigma_rad) {
-  std::normal_distribution<double> n(0.0, sigma_rad);
-  const double ez = n(rng), ey = n(rng), ex = n(rng);
-  const Eigen::Vector3d e(ex, ey, ez);
-  return Eigen::Quaterniond(r * Eigen::AngleAxisd(e.norm(), e.normalized()).toRotationMatrix());
-}
-
 // The detector's search image: linearised (gamma) and unsharp masked.
 cv::Mat search_image(const cv::Mat& f, double gamma, double sigma, double amount) {
   cv::Mat lin = f.clone();
@@ -118,7 +111,7 @@ int main(int argc, char** argv) {
       (void)rng();  // the render's seed
       cv::Mat blank(4, 4, CV_8UC1, cv::Scalar(0));
       (void)testing::degrade(blank, d, rng);
-      (void)noisy(v.world_from_body.linear(), rng, 0.5 * M_PI / 180);
+      (void)testing::noisy_attitude(v.world_from_body.linear(), rng, 0.5 * M_PI / 180);
     }
   }
   const int frames = 5 * per_height;
@@ -134,7 +127,7 @@ int main(int argc, char** argv) {
     const double angle = std::uniform_real_distribution<double>(0.0, M_PI)(copy);
     const cv::Mat f = testing::degrade(lin, d, rng);
     p.reset();
-    const auto att = noisy(v.world_from_body.linear(), rng, 0.5 * M_PI / 180);
+    const auto att = testing::noisy_attitude(v.world_from_body.linear(), rng, 0.5 * M_PI / 180);
     const auto r = p.process(f, 0, att);
     const bool saw = std::any_of(r.detections.begin(), r.detections.end(),
                                  [](const auto& t) { return t.id == 0; });

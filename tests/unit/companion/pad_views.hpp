@@ -101,4 +101,17 @@ inline DefaultPad& default_pad() {
   return f;
 }
 
+// The attitude r as an IMU would give it: rotated by a random small angle
+// of sigma_rad per axis. One draw per statement, last component first: the
+// order in which a call's arguments are evaluated is unspecified (GCC takes
+// them right to left on x86-64, left to right on aarch64), and this is
+// x86-64's order.
+inline Eigen::Quaterniond noisy_attitude(const Eigen::Matrix3d& r, std::mt19937_64& rng,
+                                         double sigma_rad) {
+  std::normal_distribution<double> n(0.0, sigma_rad);
+  const double ez = n(rng), ey = n(rng), ex = n(rng);
+  const Eigen::Vector3d e(ex, ey, ez);
+  return Eigen::Quaterniond(r * Eigen::AngleAxisd(e.norm(), e.normalized()).toRotationMatrix());
+}
+
 }  // namespace perch::testing
