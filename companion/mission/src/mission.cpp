@@ -152,7 +152,7 @@ void Mission::enter(State next, const std::string& event) {
   state_ = next;
   state_entry_us_ = now_us_;
   ++entries_;
-  phase_ = 0;
+  step_ = std::monostate{};
   settle_since_us_ = 0;
   tracker_.clear();
   if (!uses_setpoint(next)) setpoint_ned_m_.reset();
@@ -247,21 +247,6 @@ void Mission::send_tracked(const Intent& intent) {
 
 CommandTracker::Status Mission::track(bool confirmed) {
   return tracker_.update(now_us_, in_->acks, confirmed, out_->intents);
-}
-
-CommandTracker::Status Mission::ensure_guided() {
-  if (phase_ == 0) {
-    if (mode_is(CopterMode::kGuided)) {
-      phase_ = 2;
-    } else {
-      send_tracked(SetModeIntent{CopterMode::kGuided});
-      phase_ = 1;
-    }
-  }
-  if (phase_ != 1) return CommandTracker::Status::kAccepted;
-  const auto st = track(mode_is(CopterMode::kGuided));
-  if (st == CommandTracker::Status::kAccepted) phase_ = 2;
-  return st;
 }
 
 bool Mission::mode_is(CopterMode mode) const {
@@ -503,15 +488,15 @@ void Mission::location_failed(const std::string& why) {
 
 void Mission::run_transit() {
   if (elapsed_s() > config_.limits.transit_s) return enter(State::kReturnHome, "transit timed out");
-  if (phase_ == 0) init_setpoint_if_needed();
-  if (phase_ <= 1) {
-    const auto st = ensure_guided();
+  if (at(TransitStep::kRequestGuided)) init_setpoint_if_needed();
+  if (at(TransitStep::kRequestGuided) || at(TransitStep::kAwaitGuided)) {
+    const auto st = ensure_guided(TransitStep::kGate);
     if (st == CommandTracker::Status::kFailed) {
       return enter(State::kReturnHome, tracker_.failure_reason());
     }
     if (st != CommandTracker::Status::kAccepted) return;
   }
-  if (phase_ == 2) {
+  if (at(TransitStep::kGate)) {
     // Hover where we are while the location waits for another vehicle.
     const Gate g = gate(location_);
     if (g == Gate::kTimedOut) return location_failed(waited_text(location_));
@@ -522,14 +507,14 @@ void Mission::run_transit() {
       return;
     }
   }
-  if (phase_ == 2) {
+  if (at(TransitStep::kGate)) {
     // Climb vertically first, then fly level: never cut across the structure low.
     const Vec3f p = *setpoint_ned_m_;
     const Vec3f& c = config_.locations[static_cast<std::size_t>(location_)].approx_pos_ned_m;
     const float z = -config_.search_height_m;
     path_ = PathFollower({p, {p[0], p[1], z}, {c[0], c[1], z}}, config_.transit_speed_mps,
                          2.0F * config_.tolerance.waypoint_m + 0.5F);
-    phase_ = 3;
+    go(TransitStep::kFlyPath);
   }
   follow_path();
   if (pad_confirmed()) return enter(State::kApproach, "pad seen in transit");
@@ -537,16 +522,16 @@ void Mission::run_transit() {
 }
 
 void Mission::run_search() {
-  if (phase_ == 0) {
+  if (at(SearchStep::kStart)) {
     init_setpoint_if_needed();
     if (search_deadline_us_ == 0) search_deadline_us_ = now_us_ + us(config_.limits.search_s);
-    phase_ = 1;
+    go(SearchStep::kPlanPattern);
   }
   if (now_us_ >= search_deadline_us_) {
     return location_failed("pad not found in " +
                            fixed(static_cast<double>(config_.limits.search_s), 0) + " s");
   }
-  if (phase_ == 1 || path_done()) {
+  if (at(SearchStep::kPlanPattern) || path_done()) {
     // (Re)start the pattern from where the setpoint is; it repeats until the
     // location's search time is spent.
     const Location& loc = config_.locations[static_cast<std::size_t>(location_)];
@@ -556,7 +541,7 @@ void Mission::run_search() {
     points.insert(points.end(), pattern.begin(), pattern.end());
     path_ = PathFollower(std::move(points), config_.search_speed_mps,
                          2.0F * config_.tolerance.waypoint_m + 0.5F);
-    phase_ = 2;
+    go(SearchStep::kFlyPattern);
   }
   follow_path();
   if (pad_confirmed()) enter(State::kApproach, "pad found");

@@ -79,18 +79,18 @@ void Mission::global_failsafes() {
 // ---- failsafe states ---------------------------------------------------------
 
 void Mission::run_link_lost() {
-  if (phase_ == 0) {
+  if (at(LinkLostStep::kFreeze)) {
     init_setpoint_if_needed();
     *setpoint_ned_m_ = position();
     setpoint_vel_ned_mps_ = {0, 0, 0};
     setpoint_dirty_ = true;
-    phase_ = 1;
+    go(LinkLostStep::kHold);
   }
   if (link_ok()) {
     const State resume = interrupted_;
     enter(resume, "link restored, resuming");
     // A takeoff already under way is not commanded again.
-    if (resume == State::kTakingOff && !in_->vehicle.on_ground) phase_ = 2;
+    if (resume == State::kTakingOff && !in_->vehicle.on_ground) go(TakeoffStep::kClimb);
     return;
   }
   if (elapsed_s() > config_.limits.link_hold_s) {
@@ -105,51 +105,53 @@ void Mission::run_link_lost() {
 // search height first, then level, like a transit) and LAND. RTL is only the
 // fallback when GUIDED is refused or there is no position to steer by.
 void Mission::run_return_home() {
-  if (phase_ == 0) {
+  if (at(ReturnHomeStep::kStart)) {
     skip_pending("returned home");
     out_->intents.emplace_back(std::in_place_type<LandingTargetStreamIntent>,
                                LandingTargetStreamIntent{false, -1});
     if (!has_position()) {
-      phase_ = 10;
+      go(ReturnHomeStep::kRequestRtl);
     } else if (mode_is(CopterMode::kGuided)) {
-      phase_ = 2;
+      go(ReturnHomeStep::kPlanPath);
     } else {
       send_tracked(SetModeIntent{CopterMode::kGuided});
-      phase_ = 1;
+      go(ReturnHomeStep::kAwaitGuided);
     }
   }
   if (elapsed_s() > config_.limits.return_home_s) {
     return enter(State::kLanding, "return home timed out");
   }
-  if (phase_ < 10) return return_home_guided();
+  const bool rtl =
+      at(ReturnHomeStep::kRequestRtl) || at(ReturnHomeStep::kAwaitRtl) || at(ReturnHomeStep::kRtl);
+  if (!rtl) return return_home_guided();
   return_home_rtl();
 }
 
 void Mission::return_home_guided() {
   const VehicleStatus& v = in_->vehicle;
-  if (phase_ == 1) {
+  if (at(ReturnHomeStep::kAwaitGuided)) {
     const auto st = track(mode_is(CopterMode::kGuided));
     if (st == CommandTracker::Status::kFailed) {
       emit_status(Severity::kWarning, tracker_.failure_reason() + ": falling back to RTL");
       tracker_.clear();
-      phase_ = 10;
+      go(ReturnHomeStep::kRequestRtl);
       return return_home_rtl();
     }
     if (st != CommandTracker::Status::kAccepted) return;
-    phase_ = 2;
+    go(ReturnHomeStep::kPlanPath);
   }
-  if ((phase_ == 2 || phase_ == 3) && !has_position()) {
+  if ((at(ReturnHomeStep::kPlanPath) || at(ReturnHomeStep::kFlyHome)) && !has_position()) {
     return enter(State::kLanding, "no position estimate");
   }
-  if (phase_ == 2) {
+  if (at(ReturnHomeStep::kPlanPath)) {
     init_setpoint_if_needed();
     const Vec3f p = *setpoint_ned_m_;
     const float z = std::min(p[2], -config_.search_height_m);  // never descend on the way
     path_ = PathFollower({p, {p[0], p[1], z}, {0.0F, 0.0F, z}}, config_.transit_speed_mps,
                          2.0F * config_.tolerance.waypoint_m + 0.5F);
-    phase_ = 3;
+    go(ReturnHomeStep::kFlyHome);
   }
-  if (phase_ == 3) {
+  if (at(ReturnHomeStep::kFlyHome)) {
     // Over home and steady, as before a pad landing: LAND descends vertically.
     follow_path();
     const Vec3f& end = path_.setpoint_ned_m();
@@ -158,48 +160,49 @@ void Mission::return_home_guided() {
     }
     setpoint_ned_m_.reset();
     send_tracked(SetModeIntent{CopterMode::kLand});
-    phase_ = 4;
+    go(ReturnHomeStep::kAwaitLand);
   }
-  if (phase_ == 4) {
+  if (at(ReturnHomeStep::kAwaitLand)) {
     const auto st = track(mode_is(CopterMode::kLand));
     if (st == CommandTracker::Status::kFailed) {
       return enter(State::kLanding, tracker_.failure_reason());
     }
-    if (st == CommandTracker::Status::kAccepted) phase_ = 5;
+    if (st == CommandTracker::Status::kAccepted) go(ReturnHomeStep::kLand);
   }
-  if (phase_ == 5 && v.on_ground && !v.armed) enter(State::kDone, "home");
+  if (at(ReturnHomeStep::kLand) && v.on_ground && !v.armed) enter(State::kDone, "home");
 }
 
 void Mission::return_home_rtl() {
   const VehicleStatus& v = in_->vehicle;
-  if (phase_ == 10) {
+  if (at(ReturnHomeStep::kRequestRtl)) {
     setpoint_ned_m_.reset();
     send_tracked(SetModeIntent{CopterMode::kRtl});
-    phase_ = 11;
+    go(ReturnHomeStep::kAwaitRtl);
   }
-  if (phase_ == 11) {
+  if (at(ReturnHomeStep::kAwaitRtl)) {
     const auto st = track(mode_is(CopterMode::kRtl));
     if (st == CommandTracker::Status::kFailed) {
       return enter(State::kLanding, tracker_.failure_reason());
     }
-    if (st == CommandTracker::Status::kAccepted) phase_ = 12;
+    if (st == CommandTracker::Status::kAccepted) go(ReturnHomeStep::kRtl);
   }
-  if (phase_ == 12 && v.on_ground && !v.armed)
+  if (at(ReturnHomeStep::kRtl) && v.on_ground && !v.armed)
     enter(State::kDone, "home (RTL: where it last armed)");
 }
 
 void Mission::run_landing() {
   const VehicleStatus& v = in_->vehicle;
-  if (phase_ == 0) {
+  if (at(LandingStep::kRequestLand)) {
     send_tracked(SetModeIntent{CopterMode::kLand});
-    phase_ = 1;
+    go(LandingStep::kAwaitLand);
   }
-  if (phase_ == 1) {
+  if (at(LandingStep::kAwaitLand)) {
     const auto st = track(mode_is(CopterMode::kLand));
     if (st == CommandTracker::Status::kFailed) return abort(tracker_.failure_reason());
-    if (st == CommandTracker::Status::kAccepted) phase_ = 2;
+    if (st == CommandTracker::Status::kAccepted) go(LandingStep::kDescend);
   }
-  if (phase_ == 2 && v.on_ground && !v.armed) return enter(State::kDone, "landed away from home");
+  if (at(LandingStep::kDescend) && v.on_ground && !v.armed)
+    return enter(State::kDone, "landed away from home");
   if (elapsed_s() > config_.limits.land_s) abort("emergency landing did not complete");
 }
 

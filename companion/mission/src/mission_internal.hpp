@@ -29,3 +29,23 @@ inline bool uses_setpoint(State s) {
 }
 
 }  // namespace perch::mission::detail
+
+namespace perch::mission {
+
+template <class Step>
+CommandTracker::Status Mission::ensure_guided(Step in_guided) {
+  if (at(Step::kRequestGuided)) {
+    if (mode_is(CopterMode::kGuided)) {
+      go(in_guided);
+    } else {
+      send_tracked(SetModeIntent{CopterMode::kGuided});
+      go(Step::kAwaitGuided);
+    }
+  }
+  if (!at(Step::kAwaitGuided)) return CommandTracker::Status::kAccepted;
+  const auto st = track(mode_is(CopterMode::kGuided));
+  if (st == CommandTracker::Status::kAccepted) go(in_guided);
+  return st;
+}
+
+}  // namespace perch::mission

@@ -12,9 +12,9 @@ using detail::fixed;
 using detail::us;
 
 void Mission::run_approach() {
-  if (phase_ == 0) {
+  if (at(ApproachStep::kStartStream)) {
     out_->intents.push_back(LandingTargetStreamIntent{true, location_});
-    phase_ = 1;
+    go(ApproachStep::kApproach);
   }
   if (elapsed_s() > config_.limits.approach_s) return location_failed("approach timed out");
   if (!pad_fresh()) return enter(State::kSearch, "pad lost during approach");
@@ -73,16 +73,16 @@ void Mission::retry_landing(const std::string& why) {
 
 void Mission::run_precision_land() {
   const VehicleStatus& v = in_->vehicle;
-  if (phase_ == 0) {
+  if (at(PrecisionLandStep::kRequestLand)) {
     ++outcomes_[static_cast<std::size_t>(location_)].landing_attempts;
     out_->intents.push_back(LandingTargetStreamIntent{true, location_});
     send_tracked(SetModeIntent{CopterMode::kLand});
-    phase_ = 1;
+    go(PrecisionLandStep::kAwaitLand);
   }
-  if (phase_ == 1) {
+  if (at(PrecisionLandStep::kAwaitLand)) {
     const auto st = track(mode_is(CopterMode::kLand));
     if (st == CommandTracker::Status::kFailed) return location_failed(tracker_.failure_reason());
-    if (st == CommandTracker::Status::kAccepted) phase_ = 2;
+    if (st == CommandTracker::Status::kAccepted) go(PrecisionLandStep::kDescend);
   }
   if (v.on_ground) return enter(State::kLanded, "touchdown");
   // The FC's precision landing gave up on the target (a stock ArduCopter then
@@ -102,8 +102,8 @@ void Mission::run_precision_land() {
 
 void Mission::run_reacquire() {
   if (elapsed_s() > config_.limits.approach_s) return location_failed("reacquire timed out");
-  if (phase_ <= 1) {
-    const auto st = ensure_guided();
+  if (at(ReacquireStep::kRequestGuided) || at(ReacquireStep::kAwaitGuided)) {
+    const auto st = ensure_guided(ReacquireStep::kClimb);
     if (st == CommandTracker::Status::kFailed) {
       return enter(State::kReturnHome, tracker_.failure_reason());
     }
@@ -123,7 +123,7 @@ void Mission::run_landed() {
   const VehicleStatus& v = in_->vehicle;
   LocationOutcome& o = outcomes_[static_cast<std::size_t>(location_)];
   const Location& loc = config_.locations[static_cast<std::size_t>(location_)];
-  if (phase_ == 0) {
+  if (at(LandedStep::kTouchdown)) {
     out_->intents.push_back(LandingTargetStreamIntent{false, -1});
     if (o.result == LocationOutcome::Result::kPending) {
       o.result = LocationOutcome::Result::kLanded;
@@ -135,7 +135,7 @@ void Mission::run_landed() {
     }
     armed_on_ground_since_us_ = now_us_;
     disarm_sent_ = false;
-    phase_ = 1;
+    go(LandedStep::kDwell);
   }
   // ArduCopter disarms by itself after LAND; if it does not, ask once.
   if (v.armed && !disarm_sent_ &&

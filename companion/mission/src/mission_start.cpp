@@ -95,17 +95,17 @@ void Mission::run_arming() {
     abort("arming timed out");
     return;
   }
-  if (phase_ <= 1) {
-    const auto st = ensure_guided();
+  if (at(ArmingStep::kRequestGuided) || at(ArmingStep::kAwaitGuided)) {
+    const auto st = ensure_guided(ArmingStep::kArm);
     if (st == CommandTracker::Status::kFailed) return abort(tracker_.failure_reason());
     if (st != CommandTracker::Status::kAccepted) return;
   }
-  if (phase_ == 2) {
+  if (at(ArmingStep::kArm)) {
     if (in_->vehicle.armed) return enter_taking_off();
     send_tracked(ArmDisarmIntent{true});
-    phase_ = 3;
+    go(ArmingStep::kAwaitArmed);
   }
-  if (phase_ == 3) {
+  if (at(ArmingStep::kAwaitArmed)) {
     const auto st = track(in_->vehicle.armed);
     if (st == CommandTracker::Status::kFailed) return abort(tracker_.failure_reason());
     if (st == CommandTracker::Status::kAccepted) enter_taking_off();
@@ -133,14 +133,14 @@ void Mission::run_taking_off() {
   // above the arming point. The loader keeps every pad below the search
   // height; the floor only guards a hand-made config.
   const float arming_z_m = arming_pos_ned_m_ ? (*arming_pos_ned_m_)[2] : 0.0F;
-  if (phase_ == 0) {
+  if (at(TakeoffStep::kRequestTakeoff)) {
     hold_yaw_rad_ = v.yaw_rad;
     takeoff_above_arming_m_ =
         std::max(config_.search_height_m + arming_z_m, config_.approach_height_m);
     send_tracked(TakeoffIntent{takeoff_above_arming_m_});
-    phase_ = 1;
+    go(TakeoffStep::kAwaitTakeoff);
   }
-  if (phase_ == 1) {
+  if (at(TakeoffStep::kAwaitTakeoff)) {
     const auto st = track(!v.on_ground);  // leaving the ground confirms a lost ack
     if (st == CommandTracker::Status::kFailed) {
       if (v.on_ground) {
@@ -150,11 +150,11 @@ void Mission::run_taking_off() {
       return enter(State::kReturnHome, tracker_.failure_reason());
     }
     if (st != CommandTracker::Status::kAccepted) return;
-    phase_ = 2;
+    go(TakeoffStep::kClimb);
   }
   // Complete when the climb the FC was asked for is done, measured from the
   // same arming point: the FC's hold height and this check cannot disagree.
-  if (phase_ == 2 && has_position() && !v.on_ground &&
+  if (at(TakeoffStep::kClimb) && has_position() && !v.on_ground &&
       arming_z_m - position()[2] >= takeoff_above_arming_m_ - config_.tolerance.altitude_m) {
     if (after_takeoff_ == AfterTakeoff::kReturnHome || battery_rtl_) {
       enter(State::kReturnHome, "at search height, returning home");

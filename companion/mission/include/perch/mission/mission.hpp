@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+// clang-format off
 // The sensor-deployment mission as a pure state machine (paper Fig. 5, plus
 // the preflight, failsafe and return states an operator needs).
 //
@@ -12,8 +13,9 @@
 //   heartbeat lost (airborne)            -> LinkLost: hold; link back -> resume, else ReturnHome
 //   mode changed by someone else         -> Aborted (the pilot or the FC's own failsafe has it)
 //   operator abort                       -> ReturnHome (airborne or on a pad), Aborted on home
-// clang-format off
+//
 // Per state (time limit / refused command):
+//   Idle           start requested             -> Preflight (no failsafes before it)
 //   Preflight      checks fail until limit     -> Aborted (never armed)
 //   Arming         refused / limit             -> Aborted (on the ground)
 //   TakingOff      refused                     -> disarm, Aborted
@@ -45,6 +47,14 @@
 //                  GUIDED refused              -> RTL (to the FC's home: where it last armed)
 //                  LAND/RTL refused / limit    -> Landing
 //   Landing        LAND refused / limit        -> Aborted
+//   Done, Aborted  final: step() does nothing more
+//
+// Within a state, the steps it takes in order (ask for a mode, wait for the
+// acknowledgement, fly...) are its typed sub-step (ArmingStep, TakeoffStep,
+// TransitStep, SearchStep, ApproachStep, PrecisionLandStep, ReacquireStep,
+// LandedStep, LinkLostStep, ReturnHomeStep, LandingStep below), reset to the
+// first step on every state entry. The states without one (AlignYaw,
+// Register, Replan, Preflight) decide from the inputs alone.
 // clang-format on
 //
 // step() is deterministic: same inputs, same outputs. No clock, no I/O.
@@ -53,6 +63,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "perch/mission/command_tracker.hpp"
@@ -154,6 +165,84 @@ class Mission {
  private:
   enum class AfterTakeoff { kTransit, kReturnHome };
 
+  // Sub-steps of the states that have them, in the order they are taken. A
+  // state starts at its first step (enter() resets step_); the others run
+  // in one step each.
+  enum class ArmingStep {
+    kRequestGuided,  // ask for GUIDED unless in it already
+    kAwaitGuided,    // the mode request is acknowledged or seen
+    kArm,            // in GUIDED: send the arm command (done if armed)
+    kAwaitArmed,     // the arm command is acknowledged or seen
+  };
+  enum class TakeoffStep {
+    kRequestTakeoff,  // send NAV_TAKEOFF to the search height above the arming point
+    kAwaitTakeoff,    // acknowledged, or the vehicle leaves the ground
+    kClimb,           // climbing until the height asked for
+  };
+  enum class TransitStep {
+    kRequestGuided,
+    kAwaitGuided,
+    kGate,     // hover until the location's wait_for opens, then plan the path
+    kFlyPath,  // climb vertically, then level to the search area
+  };
+  enum class SearchStep {
+    kStart,        // hold the setpoint, start the location's search budget
+    kPlanPattern,  // lay the search pattern out from the setpoint
+    kFlyPattern,   // fly it; laid out again whenever it is flown out
+  };
+  enum class ApproachStep {
+    kStartStream,  // start streaming LANDING_TARGET for this location
+    kApproach,     // slew over the pad and settle
+  };
+  enum class PrecisionLandStep {
+    kRequestLand,  // count the attempt, stream the target, ask for LAND
+    kAwaitLand,    // LAND acknowledged or seen
+    kDescend,      // the FC lands on the target
+  };
+  enum class ReacquireStep {
+    kRequestGuided,
+    kAwaitGuided,
+    kClimb,  // back up over the pad
+  };
+  enum class LandedStep {
+    kTouchdown,  // record the touchdown, stop the target stream
+    kDwell,      // disarm if the FC does not, dwell, then leave
+  };
+  enum class LinkLostStep {
+    kFreeze,  // hold the setpoint where the vehicle is
+    kHold,    // wait for the link or link_hold_s
+  };
+  enum class ReturnHomeStep {
+    kStart,        // skip the rest, stop the stream, choose GUIDED or RTL
+    kAwaitGuided,  // the GUIDED request acknowledged or seen (refused: RTL)
+    kPlanPath,     // climb to the search height, then level to home
+    kFlyHome,      // fly it and settle over home
+    kAwaitLand,    // LAND acknowledged or seen
+    kLand,         // landing at home: done when disarmed on the ground
+    kRequestRtl,   // no position or GUIDED refused: ask for RTL
+    kAwaitRtl,     // RTL acknowledged or seen
+    kRtl,          // the FC flies to where it last armed: done when disarmed
+  };
+  enum class LandingStep {
+    kRequestLand,  // emergency LAND where the vehicle is
+    kAwaitLand,    // acknowledged or seen
+    kDescend,      // done when disarmed on the ground
+  };
+  using SubStep = std::variant<std::monostate, ArmingStep, TakeoffStep, TransitStep, SearchStep,
+                               ApproachStep, PrecisionLandStep, ReacquireStep, LandedStep,
+                               LinkLostStep, ReturnHomeStep, LandingStep>;
+  // Whether the current state is at sub-step `s` (its first step when none
+  // was set since entry).
+  template <class Step>
+  bool at(Step s) const {
+    const Step* p = std::get_if<Step>(&step_);
+    return (p != nullptr ? *p : Step{}) == s;
+  }
+  template <class Step>
+  void go(Step s) {
+    step_ = s;
+  }
+
   void enter(State next, const std::string& event);
   void ingest_pads();
   void global_failsafes();
@@ -196,10 +285,13 @@ class Mission {
   void skip_pending(const std::string& why);
   void send_tracked(const Intent& intent);
   CommandTracker::Status track(bool confirmed);
-  // Phases 0 and 1 of a state that flies in GUIDED: ask for the mode unless
-  // the vehicle is in it, then follow the request. kAccepted once in GUIDED
-  // (phase_ 2), kFailed when refused or unanswered, else still waiting.
-  CommandTracker::Status ensure_guided();
+  // The first two steps of a state that flies in GUIDED (its kRequestGuided
+  // and kAwaitGuided): ask for the mode unless the vehicle is in it, then
+  // follow the request. kAccepted once in GUIDED (the step is then
+  // `in_guided`), kFailed when refused or unanswered, else still waiting.
+  // Defined in mission_internal.hpp.
+  template <class Step>
+  CommandTracker::Status ensure_guided(Step in_guided);
   std::vector<std::string> failing_preflight_checks() const;
 
   // Setpoints.
@@ -236,7 +328,9 @@ class Mission {
   std::uint64_t entries_ = 0;  // state entries so far (detects re-entry within a step)
   const StepInput* in_ = nullptr;
   StepOutput* out_ = nullptr;
-  int phase_ = 0;  // sub-step inside a state
+  // The current state's sub-step (see the *Step enums): monostate on entry,
+  // which reads as the state's first step.
+  SubStep step_;
   CommandTracker tracker_;
   std::optional<CopterMode> awaited_mode_;   // commanded, not yet seen in HEARTBEAT
   std::optional<CopterMode> expected_mode_;  // commanded and seen: a change is an override
