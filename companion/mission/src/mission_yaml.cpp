@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "perch/companion/pad.hpp"
+#include "perch/util/paths.hpp"
 #include "yaml_reader.hpp"
 
 namespace perch::mission {
@@ -17,16 +18,6 @@ namespace {
 using detail::show;
 using detail::YamlReader;
 using util::Check;
-
-std::string directory_of(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
-}
-
-std::string resolve(const std::string& base_dir, const std::string& path) {
-  if (!path.empty() && path[0] == '/') return path;
-  return base_dir + "/" + path;
-}
 
 // The top-level map of a mission or fleet text; false (errors recorded)
 // on a syntax error, duplicate keys, over the size cap, or not a map.
@@ -170,7 +161,7 @@ void read_location(YamlReader& r, const YAML::Node& n, const std::string& p,
   } else if (!has_pad && !has_ids && !n["pad"] && !n["tag_ids"]) {
     r.error(n, p, "required key missing: pad (a pad file) or tag_ids");
   } else if (has_pad) {
-    const std::string file = resolve(base_dir, l.pad_file);
+    const std::string file = util::resolve_path(base_dir, l.pad_file);
     auto cached = pads.find(file);
     if (cached == pads.end()) {
       // The pad format and its validation belong to companion/config.
@@ -524,13 +515,13 @@ FleetLoad parse_fleet(const std::string& yaml_text, const std::string& file,
 FleetLoad load_fleet_file(const std::string& path) {
   auto text = util::read_text_file(path, util::kMaxYamlBytes);
   if (!text) return std::vector<ConfigError>{text.error_detail()};
-  return parse_fleet(*text, path, directory_of(path));
+  return parse_fleet(*text, path, util::directory_of(path));
 }
 
 MissionLoad load_mission_file(const std::string& path) {
   auto text = util::read_text_file(path, util::kMaxYamlBytes);
   if (!text) return std::vector<ConfigError>{text.error_detail()};
-  return parse_mission(*text, path, directory_of(path));
+  return parse_mission(*text, path, util::directory_of(path));
 }
 
 }  // namespace perch::mission

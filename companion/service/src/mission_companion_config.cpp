@@ -4,19 +4,11 @@
 #include <cmath>
 #include <variant>
 
+#include "perch/util/paths.hpp"
+
 namespace perch::companion {
 
 namespace {
-
-std::string directory_of(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
-}
-
-std::string resolve(const std::string& base_dir, const std::string& path) {
-  if (!path.empty() && path[0] == '/') return path;
-  return base_dir + "/" + path;
-}
 
 // A landing location's pad in the site frame: its surveyed landing point
 // (approx_ned_m, in the vehicle's frame, plus the vehicle's home) and yaw.
@@ -67,7 +59,7 @@ Expected<MissionCompanionConfig> load_mission_companion_config(const std::string
   if (me == nullptr) {
     return make_error(fleet_path + ": no vehicle '" + vehicle_name + "' (vehicles: " + names + ")");
   }
-  const std::string base = directory_of(fleet_path);
+  const std::string base = util::directory_of(fleet_path);
 
   MissionCompanionConfig c;
   c.vehicle = *me;
@@ -94,7 +86,7 @@ Expected<MissionCompanionConfig> load_mission_companion_config(const std::string
       return make_error(fleet_path + ": " + vehicle_name + " location " + l.name +
                         ": the companion needs a pad file (tag_ids alone give no geometry)");
     }
-    auto pad = load_pad(resolve(base, l.pad_file));
+    auto pad = load_pad(util::resolve_path(base, l.pad_file));
     if (!pad) return make_error(pad.error());
     c.location_pads.push_back(*pad);
   }
@@ -105,7 +97,7 @@ Expected<MissionCompanionConfig> load_mission_companion_config(const std::string
       for (const StructurePad& s : c.structure)
         known = known || s.location == l.name;
       if (known) continue;
-      auto pad = load_pad(resolve(base, l.pad_file));
+      auto pad = load_pad(util::resolve_path(base, l.pad_file));
       if (!pad) return make_error(pad.error());
       c.structure.push_back({l.name, *pad, site_from_pad(v, l)});
     }

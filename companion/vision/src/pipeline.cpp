@@ -63,17 +63,7 @@ void Pipeline::track(const PadPose& pose, const cv::Size& frame) {
     for (const auto& c : tag_corners_pad_m(t, pad_.outer_side_m(t)))
       obj.emplace_back(c.x(), c.y(), 0.0);
   }
-  std::vector<cv::Point2d> px;
-  cv::Matx33d r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j)
-      r(i, j) = pose.rotation_camera_from_pad(i, j);
-  }
-  cv::Vec3d rvec;
-  cv::Rodrigues(r, rvec);
-  const cv::Vec3d tvec(pose.landing_point_camera_m.x(), pose.landing_point_camera_m.y(),
-                       pose.landing_point_camera_m.z());
-  cv::projectPoints(obj, rvec, tvec, cv::Mat(calib_.camera_matrix()), calib_.distortion_mat(), px);
+  const std::vector<cv::Point2d> px = project_pad_points(obj, pose, calib_);
   std::vector<cv::Point2d> inside_outline;
   double largest = 0.0;
   const cv::Rect2d whole(0, 0, frame.width, frame.height);

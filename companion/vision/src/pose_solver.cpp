@@ -544,4 +544,21 @@ PoseEstimate solve_pad_pose(const std::vector<TagDetection>& detections, const P
   return est;
 }
 
+std::vector<cv::Point2d> project_pad_points(const std::vector<cv::Point3d>& points_pad_m,
+                                            const PadPose& pose, const Calibration& calib) {
+  cv::Matx33d r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      r(i, j) = pose.rotation_camera_from_pad(i, j);
+  }
+  cv::Vec3d rvec;
+  cv::Rodrigues(r, rvec);
+  const cv::Vec3d tvec(pose.landing_point_camera_m.x(), pose.landing_point_camera_m.y(),
+                       pose.landing_point_camera_m.z());
+  std::vector<cv::Point2d> px;
+  cv::projectPoints(points_pad_m, rvec, tvec, cv::Mat(calib.camera_matrix()),
+                    calib.distortion_mat(), px);
+  return px;
+}
+
 }  // namespace perch::companion

@@ -40,18 +40,8 @@ double corner_error_px(const TagDetection& d, const PadTag& tag, const PadPose& 
   std::vector<cv::Point3d> obj;
   for (const auto& c : tag_corners_pad_m(tag, tag.side_m))
     obj.emplace_back(c.x(), c.y(), 0.0);
-  cv::Matx33d r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j)
-      r(i, j) = pose.rotation_camera_from_pad(i, j);
-  }
-  cv::Vec3d rvec;
-  cv::Rodrigues(r, rvec);
-  const cv::Vec3d tvec(pose.landing_point_camera_m.x(), pose.landing_point_camera_m.y(),
-                       pose.landing_point_camera_m.z());
-  if (!(tvec[2] > 0.0)) return 1e300;
-  std::vector<cv::Point2d> px;
-  cv::projectPoints(obj, rvec, tvec, cv::Mat(calib.camera_matrix()), calib.distortion_mat(), px);
+  if (!(pose.landing_point_camera_m.z() > 0.0)) return 1e300;
+  const std::vector<cv::Point2d> px = project_pad_points(obj, pose, calib);
   double worst = 0.0;
   for (int k = 0; k < 4; ++k)
     worst = std::max(worst, cv::norm(px[k] - d.corners_px[k]));

@@ -266,18 +266,7 @@ TagDetection projected(int id, const PadPose& pose, int hamming) {
   for (const auto& c : tag_corners_pad_m(*tag, tag->side_m))
     obj.emplace_back(c.x(), c.y(), 0.0);
   obj.emplace_back(tag->centre_pad_m.x(), tag->centre_pad_m.y(), 0.0);
-  cv::Matx33d r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j)
-      r(i, j) = pose.rotation_camera_from_pad(i, j);
-  }
-  cv::Vec3d rvec;
-  cv::Rodrigues(r, rvec);
-  const cv::Vec3d tvec(pose.landing_point_camera_m.x(), pose.landing_point_camera_m.y(),
-                       pose.landing_point_camera_m.z());
-  std::vector<cv::Point2d> px;
-  cv::projectPoints(obj, rvec, tvec, cv::Mat(fx().calib.camera_matrix()),
-                    fx().calib.distortion_mat(), px);
+  const std::vector<cv::Point2d> px = project_pad_points(obj, pose, fx().calib);
   TagDetection d;
   d.id = id;
   d.hamming = hamming;

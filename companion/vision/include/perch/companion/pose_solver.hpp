@@ -82,6 +82,13 @@ struct PadPose {
   Eigen::Vector3d landing_point_camera_m = Eigen::Vector3d::Zero();
 };
 
+// Pixels of points on the pad (pad frame, m) seen from `pose`, through the
+// calibration's full camera model (OpenCV's projectPoints, distortion
+// included). Points behind the camera are projected all the same: check
+// pose.landing_point_camera_m.z() first where that matters.
+std::vector<cv::Point2d> project_pad_points(const std::vector<cv::Point3d>& points_pad_m,
+                                            const PadPose& pose, const Calibration& calib);
+
 struct PoseHints {
   std::optional<PadPose> previous;
   // Pad z (into the surface) expected in the camera frame, unit vector.
