@@ -133,9 +133,7 @@ companion::Expected<CameraSetup> camera_setup(const Scenario& s, const RealtimeO
   // Ground plane under the pad (a structure's sides are not rendered).
   c.scene.ground.ground_z_m = s.pad.structure ? 0.0 : cfg.terrain.surface_down_m(pad.x(), pad.y());
   c.scene.ground.seed = seed;
-  // The scenario's imaging chain, as the lockstep's rendered camera.
-  c.imaging = s.camera.imaging;
-  c.imaging.exposure *= s.camera.lighting;
+  c.imaging = rendered_imaging(s);  // as the lockstep's rendered camera
   return c;
 }
 

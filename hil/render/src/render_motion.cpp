@@ -154,11 +154,20 @@ Renderer::MotionPlan Renderer::motion_plan(const Scene& scene,
                                            const Eigen::Isometry3d& world_from_camera,
                                            const std::optional<CameraMotion>& motion,
                                            const Imaging& imaging) const {
+  std::vector<Eigen::Vector2f> open, close;
+  return plan_motion(scene, world_from_camera, motion, imaging, open, close);
+}
+
+Renderer::MotionPlan Renderer::plan_motion(const Scene& scene,
+                                           const Eigen::Isometry3d& world_from_camera,
+                                           const std::optional<CameraMotion>& motion,
+                                           const Imaging& imaging,
+                                           std::vector<Eigen::Vector2f>& open,
+                                           std::vector<Eigen::Vector2f>& close) const {
   MotionPlan plan;
   const Motion mo = effective_motion(motion, imaging, calib_.fx_px);
   if (!mo.active()) return plan;
   const Plane plane = reference_plane(scene);
-  std::vector<Eigen::Vector2f> open, close;
   grid_map(grid_rays_, grid_w_, grid_h_, calib_.height_px, camera_, plane, world_from_camera, mo,
            -0.5, open);
   grid_map(grid_rays_, grid_w_, grid_h_, calib_.height_px, camera_, plane, world_from_camera, mo,
@@ -256,14 +265,10 @@ void Renderer::apply_motion(cv::Mat& radiance, const Scene& scene,
                             const Eigen::Isometry3d& world_from_camera,
                             const std::optional<CameraMotion>& motion, const Imaging& imaging,
                             const cv::Rect& boards_px) const {
-  const MotionPlan plan = motion_plan(scene, world_from_camera, motion, imaging);
-  if (plan.samples == 0) return;
-  const Motion mo = effective_motion(motion, imaging, calib_.fx_px);
-  const Plane plane = reference_plane(scene);
-  const int w = radiance.cols, h = radiance.rows;
   std::vector<Eigen::Vector2f> open, close;
-  grid_map(grid_rays_, grid_w_, grid_h_, h, camera_, plane, world_from_camera, mo, -0.5, open);
-  grid_map(grid_rays_, grid_w_, grid_h_, h, camera_, plane, world_from_camera, mo, 0.5, close);
+  const MotionPlan plan = plan_motion(scene, world_from_camera, motion, imaging, open, close);
+  if (plan.samples == 0) return;
+  const int w = radiance.cols, h = radiance.rows;
   thread_local MotionScratch scratch;
   MotionScratch& s = scratch;
   for (cv::Mat* m :
@@ -297,9 +302,9 @@ void Renderer::apply_motion(cv::Mat& radiance, const Scene& scene,
       if (!band.empty()) mean_of_slices(radiance, s, plan.ground_samples, band);
     }
   }
-  // The result replaces the frame; the frame's buffer becomes the next
-  // frame's output (radiance is the caller's, made per frame).
-  s.out.copyTo(radiance);
+  // The result replaces the frame, and the frame's buffer (made per frame
+  // by render()) becomes this thread's output buffer for the next one.
+  cv::swap(radiance, s.out);
 }
 
 }  // namespace perch::render

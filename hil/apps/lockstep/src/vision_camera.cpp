@@ -167,8 +167,7 @@ VisionFactory rendered_vision_factory(std::string* error) {
     // The scenario's imaging chain (camera.profile and camera.imaging),
     // its gain scaled by camera.lighting; the companion knows the camera's
     // tone curve, as its calibration file would declare it.
-    render::Imaging imaging = s.camera.imaging;
-    imaging.exposure *= s.camera.lighting;
+    const render::Imaging imaging = rendered_imaging(s);
     companion::PipelineConfig pcfg;
     pcfg.detector.response_gamma = render::response_gamma_of(imaging);
     auto pipeline = companion::Pipeline::create(cal, layout, mount, pcfg);

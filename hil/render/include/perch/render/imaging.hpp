@@ -97,6 +97,8 @@ inline double response_gamma_of(const Imaging& m) {
 //   harsh           1.2 px defocus, 4 DN, JPEG 60, gamma 2.2, 20 ms
 //                   exposure and 30 ms readout (4 px of motion for frames
 //                   rendered still)
+inline constexpr const char* kDefaultCameraProfile = "c270";  // the scenarios'
+
 inline std::optional<Imaging> camera_profile(std::string_view name) {
   Imaging m;
   if (name == "legacy") return m;

@@ -192,7 +192,13 @@ class Renderer {
                   uint64_t noise_seed, const cv::Rect& boards_px) const;
   void add_noise(cv::Mat& radiance, const Imaging& imaging, uint64_t noise_seed) const;
   cv::Mat tone_and_quantise(const cv::Mat& radiance, const Imaging& imaging) const;
-  // The sub-frame warp (render_motion.cpp).
+  // The sub-frame warp (render_motion.cpp): motion_plan with the grid maps
+  // of where each node's ray lands as its row's exposure opens and closes,
+  // which apply_motion warps with.
+  MotionPlan plan_motion(const Scene& scene, const Eigen::Isometry3d& world_from_camera,
+                         const std::optional<CameraMotion>& motion, const Imaging& imaging,
+                         std::vector<Eigen::Vector2f>& open,
+                         std::vector<Eigen::Vector2f>& close) const;
   void apply_motion(cv::Mat& radiance, const Scene& scene,
                     const Eigen::Isometry3d& world_from_camera,
                     const std::optional<CameraMotion>& motion, const Imaging& imaging,

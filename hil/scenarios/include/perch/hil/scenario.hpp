@@ -73,8 +73,8 @@ struct Scenario {
     /// default is the webcam the paper flew (`c270`: gamma-encoded MJPEG,
     /// rolling shutter, motion blur from the vehicle's motion); `legacy` is
     /// the linear, sharp, noise-only frame of earlier versions.
-    std::string profile = "c270";
-    render::Imaging imaging = *render::camera_profile("c270");
+    std::string profile = render::kDefaultCameraProfile;
+    render::Imaging imaging = *render::camera_profile(render::kDefaultCameraProfile);
     /// Rendered vision: light falling off across the ground (1/m along
     /// `illumination_direction_deg` from north); 0: even.
     double illumination_gradient_per_m = 0.0;
@@ -110,6 +110,15 @@ struct Scenario {
 
   std::vector<ParamOverride> params;  // in file order
 };
+
+/// The rendered camera's imaging chain: the profile with the file's
+/// overrides, its gain scaled by camera.lighting (the lockstep's and the
+/// real-time HIL's renderer both draw with it).
+inline render::Imaging rendered_imaging(const Scenario& s) {
+  render::Imaging m = s.camera.imaging;
+  m.exposure *= s.camera.lighting;
+  return m;
+}
 
 struct ScenarioLoad {
   std::optional<Scenario> scenario;
